@@ -15,7 +15,9 @@
 //   symplectic_predictor(dt, motion)   saves (x, v, rho)^n, moves boundaries to t + dt/2,
 //                                      predicts the fluid, flags exclusions (no sync)
 //   build_neighbours(); boundary_correction(Corrector,..)  (new mDBC only); interact()
-//   symplectic_corrector(dt, motion)   boundaries to t + dt; fluid to n+1; flags exclusions
+//   symplectic_corrector(dt, motion)   [Shifting != 0: the shifting pass, physics/shifting.h,
+//                                      adds each fluid particle's shift to x^n]
+//                                      boundaries to t + dt; fluid to n+1; flags exclusions
 //
 // Everything stays on the device between upload() and download(): the host only sends the
 // few MotionStep structs of the stage and reads back InteractionResult.
@@ -73,6 +75,7 @@ struct ExcludedParticle {
 // Per-pass wall time, for the performance breakdown (DESIGN.md section 10).
 struct BackendTimings {
   double neighbours = 0, boundary_correction = 0, interaction = 0, integration = 0, transfer = 0;
+  double shifting = 0;  // the particle-shifting pass (0 when Shifting = 0)
 };
 
 class Backend {

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "solver/cpu/cpu_mdbc.h"
+#include "solver/cpu/cpu_shifting.h"
 #include "solver/physics/boundmode.h"
 
 namespace sph {
@@ -43,6 +44,8 @@ void CpuBackend::setup(const BackendSetup& s) {
   if (!ok)
     fail("a periodic axis of the simulation domain must be at least 3 kernel supports (6h = ", 6.0 * p.h,
          " m) long");
+  if (p.shifting.mode != ShiftMode::None && s.algorithm != StepAlgorithm::Symplectic)
+    fail("particle shifting is applied in the Symplectic corrector: it needs StepAlgorithm = 2 (Symplectic)");
   variant_ = select_variant(p);
 }
 
@@ -222,6 +225,10 @@ void CpuBackend::symplectic_predictor(double dt, const MotionStep* motions, int 
 }
 
 void CpuBackend::symplectic_corrector(double dt, const MotionStep* motions, int motion_count) {
+  if (setup_.physics.shifting.mode != ShiftMode::None) {
+    Stopwatch sw(timings_.shifting);
+    cpu_shifting_pass(*this, dt);  // cpu/cpu_shifting.cpp: adds the shift to x^n (pos_pre_)
+  }
   Stopwatch sw(timings_.integration);
   const PhysicsParams& p = setup_.physics;
   const size_t n = id_.size();

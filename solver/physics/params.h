@@ -2,6 +2,7 @@
 // Run-time physical and numerical parameters of the interaction and the integrators, as a
 // plain struct that backends copy to the device once (constant memory on CUDA).
 // Pair physics runs in float; positions stay double (or cell-relative float on the device).
+#include <cmath>
 #include <cstdint>
 
 #include "common/case_description.h"
@@ -17,6 +18,22 @@ enum class BoundModel : int {
   DBC = 0,          // Boundary=1
   MdbcVelZero = 1,  // Boundary=2, SlipMode=1: original mDBC, correction before the predictor only
   MdbcNew = 2,      // Boundary=2, SlipMode=2/3: new mDBC, before predictor and corrector
+};
+
+// Particle shifting (solver/physics/shifting.h), DualSPHysics's `Shifting` modes: which
+// boundary neighbours stop a fluid particle's shift.
+enum class ShiftMode : int {
+  None = 0,     // no shifting
+  NoBound = 1,  // a fluid particle with any boundary neighbour is not shifted
+  NoFixed = 2,  // ... with a fixed boundary neighbour (moving ones count in the sums)
+  Full = 3,     // every neighbour counts, every fluid particle is shifted
+};
+
+struct ShiftingParams {
+  ShiftMode mode = ShiftMode::None;
+  float coef = 2;      // A = |ShiftCoef| in D = A h |u| dt
+  float tfs = 0;       // ShiftTFS: free-surface threshold on div r (0: no check)
+  float max_dist = 0;  // largest shift per step (0.1 dp)
 };
 
 struct PhysicsParams {
@@ -45,6 +62,8 @@ struct PhysicsParams {
   // Domain and periodicity (periodic axes wrap; others exclude particles that leave).
   Vec3d domain_min{}, domain_max{};
   bool periodic_x = false, periodic_y = false;
+
+  ShiftingParams shifting;
 };
 
 // Builds PhysicsParams from a resolved case (host only).
@@ -87,6 +106,10 @@ inline PhysicsParams make_physics_params(const CaseDescription& cd, BoundModel b
   pp.domain_max = p.domain_max;
   pp.periodic_x = p.periodic_x;
   pp.periodic_y = p.periodic_y;
+  pp.shifting.mode = ShiftMode(p.shifting);  // 0..3, checked by solve (run/simulation.cpp)
+  pp.shifting.coef = float(std::fabs(p.shift_coef));
+  pp.shifting.tfs = float(p.shift_tfs);
+  pp.shifting.max_dist = float(0.1 * c.dp);
   return pp;
 }
 

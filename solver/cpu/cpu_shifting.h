@@ -1,0 +1,13 @@
+#pragma once
+// The CPU backend's particle-shifting pass (solver/physics/shifting.h).
+
+namespace sph {
+
+class CpuBackend;
+
+// At the start of the Symplectic corrector: for every active fluid particle, the shifting sums
+// over its neighbours at the current (n+1/2) positions, and its shift added to x^n (pos_pre_),
+// which the corrector then advances. Reads pos_, vel_, rho_; writes pos_pre_ only.
+void cpu_shifting_pass(CpuBackend& b, double dt);
+
+}  // namespace sph

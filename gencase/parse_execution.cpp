@@ -124,6 +124,7 @@ void parse_parameters(const XmlDocument& doc, pugi::xml_node pn, GenCase& gc) {
   check_range(w, "Kernel", int(p.kernel), 1, 2);
   check_range(w, "ViscoTreatment", int(p.visco_treatment), 1, 3);
   check_range(w, "DensityDT", int(p.density_dt), 0, 3);
+  check_range(w, "Shifting", p.shifting, 0, 3);
   if (p.boundary == BoundaryMethod::MDBC && p.slip_mode != SlipMode::VelZero && p.visco_bound_factor != 1)
     gc.warnings.push_back(w + ": ViscoBoundFactor should be 1 with SlipMode 2 or 3 (DESIGN.md section 6)");
 }

@@ -78,6 +78,27 @@ void print_boundmode_summary(const uint64_t (&last)[kBoundModeCount], const uint
   std::printf("\n");
 }
 
+// Particle shifting (physics/shifting.h) with DualSPHysics's keys and modes.
+void check_shifting(const Parameters& par, int dim) {
+  if (par.shifting < 0 || par.shifting > 3)
+    fail("Shifting = ", par.shifting, ": expected 0 (none), 1 (ignore boundaries), 2 (ignore fixed boundaries) or ",
+         "3 (full)");
+  if (par.shifting == 0) return;
+  if (par.step_algorithm != StepAlgorithm::Symplectic)
+    fail("Shifting = ", par.shifting, " needs StepAlgorithm = 2 (Symplectic): the shift is applied in the ",
+         "Symplectic corrector; the case has StepAlgorithm = 1 (Verlet)");
+  if (!(par.shift_tfs >= 0 && par.shift_tfs < dim))
+    fail("ShiftTFS = ", par.shift_tfs, ": expected 0 (no free-surface check) or a threshold on the position ",
+         "divergence from 0 to below ", dim, " (", dim, "D; typically 1.5 in 2D, 2.75 in 3D)");
+  if (!std::isfinite(par.shift_coef))
+    fail("ShiftCoef = ", par.shift_coef, ": expected a finite number (DualSPHysics's default -2)");
+}
+
+const char* shift_mode_name(int mode) {
+  static const char* names[] = {"none", "ignore boundaries", "ignore fixed boundaries", "full"};
+  return mode >= 0 && mode <= 3 ? names[mode] : "?";
+}
+
 std::string with_suffix(std::string s, const char* suffix) {
   const std::string suf(suffix);
   if (s.size() < suf.size() || s.compare(s.size() - suf.size(), suf.size(), suf) != 0) s += suf;
@@ -144,9 +165,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   const BoundModel bmodel = bound_model(par);
   if (bmodel != BoundModel::DBC && !cd.has_normals)
     fail("mDBC needs boundary normals, and the case has none (run gencase with Boundary=2)");
-  // Read by gencase (DualSPHysics's key) but not implemented: refuse rather than run without it.
-  if (par.shifting != 0)
-    fail("Shifting = ", par.shifting, ": particle shifting is not implemented in this solver yet; set Shifting=0");
+  check_shifting(par, cd.constants.dim);
   if (bmodel == BoundModel::MdbcNew && par.visco_bound_factor != 1.0)
     std::fprintf(stderr, "warning: ViscoBoundFactor = %g; the new mDBC expects 1\n", par.visco_bound_factor);
 
@@ -192,6 +211,11 @@ RunSummary run_simulation(const RunOptions& opt) {
                 par.step_algorithm == StepAlgorithm::Symplectic ? "Symplectic" : "Verlet",
                 par.kernel == KernelType::Wendland ? "Wendland" : "cubic spline", backend->name().c_str());
     print_walls(l.pf.particles, cd.has_normals, name_of(case_bmodel, case_slip), opt.boundary, bmodel);
+    if (par.shifting != 0)
+      std::printf("solve: particle shifting: Shifting = %d (%s), A = |ShiftCoef| = %g, ShiftTFS = %g%s, at most "
+                  "0.1 dp per step\n",
+                  par.shifting, shift_mode_name(par.shifting), std::fabs(par.shift_coef), par.shift_tfs,
+                  par.shift_tfs > 0 ? "" : " (no free-surface check)");
     if (l.restart) std::printf("solve: restart from %s at t = %.6g s, step %llu\n", opt.restart.c_str(), time,
                                (unsigned long long)step);
   }
@@ -323,8 +347,10 @@ RunSummary run_simulation(const RunOptions& opt) {
                 (unsigned long long)s.steps, s.wall_time, s.wall_time > 0 ? double(s.steps) / s.wall_time : 0.0,
                 s.particle_steps_per_s, (unsigned long long)excluded_total, part);
     std::printf("solve: time in neighbours %.4f s, boundary correction %.4f s, interaction %.4f s, integration "
-                "%.4f s, transfers %.4f s\n",
+                "%.4f s, transfers %.4f s",
                 t.neighbours, t.boundary_correction, t.interaction, t.integration, t.transfer);
+    if (par.shifting != 0) std::printf(", shifting %.4f s", t.shifting);
+    std::printf("\n");
     uint64_t last[kBoundModeCount];
     if (bm_steps && backend->boundmode_counts(last)) print_boundmode_summary(last, bm_sum, bm_steps);
   }

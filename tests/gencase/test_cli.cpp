@@ -134,4 +134,5 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"err_empty_fill.xml", 1, {"err_empty_fill.xml:28:", "fillbox", "drawn particle"}},
         ErrorCase{"err_seed_outside.xml", 1, {"err_seed_outside.xml:28:", "outside the domain"}},
         ErrorCase{"err_unknown_parameter.xml", 1, {"err_unknown_parameter.xml:41:", "StepAlgorith", "did you mean 'StepAlgorithm'"}},
+        ErrorCase{"err_shifting_out_of_range.xml", 1, {"err_shifting_out_of_range.xml:", "Shifting = 7 out of range 0..3"}},
         ErrorCase{"err_bad_normals.xml", 2, {"no valid normal", "mkbound 0"}}));

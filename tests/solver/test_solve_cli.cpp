@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -82,17 +83,36 @@ TEST(SolveCli, BadInputFailsWithAMessage) {
   EXPECT_NE(slurp(err).find("tiny.bin"), std::string::npos) << slurp(err);
 }
 
-// A key the solver does not implement is refused, not run without: Shifting (read from
-// DualSPHysics-style XML) exits 1 naming the key, before any snapshot is written.
-TEST(SolveCli, UnimplementedShiftingIsRefused) {
+// Shifting takes DualSPHysics's modes 0-3 and the Symplectic scheme: other values exit 1
+// naming the key, the value and what is expected, before any snapshot is written; mode 3 runs.
+TEST(SolveCli, ShiftingIsValidated) {
   const std::string dir = scratch_dir("cli_shifting");
-  BuiltCase c = tiny();
-  c.cd.parameters.shifting = 2;
-  const std::string casep = write_case(c, dir + "/case", "tiny");
   const std::string err = dir + "/err.txt";
-  EXPECT_EQ(run(casep + " " + dir + "/out --device cpu --tmax 0.01 --quiet", err), 1);
-  EXPECT_NE(slurp(err).find("Shifting = 2"), std::string::npos) << slurp(err);
-  EXPECT_FALSE(fs::exists(dir + "/out/Part_0000.bin"));
+  auto refused = [&](const std::string& name, const std::function<void(Parameters&)>& set, const char* message) {
+    BuiltCase c = tiny();
+    set(c.cd.parameters);
+    const std::string casep = write_case(c, dir + "/" + name, "tiny");
+    EXPECT_EQ(run(casep + " " + dir + "/out_" + name + " --device cpu --tmax 0.01 --quiet", err), 1) << name;
+    EXPECT_NE(slurp(err).find(message), std::string::npos) << slurp(err);
+    EXPECT_FALSE(fs::exists(dir + "/out_" + name + "/Part_0000.bin")) << name;
+  };
+  refused("mode7", [](Parameters& p) { p.shifting = 7; }, "Shifting = 7: expected 0 (none), 1");
+  refused("negative", [](Parameters& p) { p.shifting = -1; }, "Shifting = -1: expected");
+  refused("verlet", [](Parameters& p) {
+    p.shifting = 3;
+    p.step_algorithm = StepAlgorithm::Verlet;
+  }, "needs StepAlgorithm = 2 (Symplectic)");
+  refused("tfs", [](Parameters& p) {
+    p.shifting = 3;
+    p.shift_tfs = 2.5;  // above the 2D maximum of div r
+  }, "ShiftTFS = 2.5: expected 0");
+
+  BuiltCase c = tiny();
+  c.cd.parameters.shifting = 3;
+  c.cd.parameters.shift_tfs = 1.5;
+  const std::string casep = write_case(c, dir + "/full", "tiny");
+  EXPECT_EQ(run(casep + " " + dir + "/out_full --device cpu --tmax 0.01 --threads 1 --quiet", err), 0) << slurp(err);
+  EXPECT_TRUE(fs::exists(dir + "/out_full/Part_0001.bin"));
 }
 
 }  // namespace

@@ -6,7 +6,8 @@ add_library(sph_solver_cuda STATIC
   cuda_integrate.cu
   cuda_interaction.cu
   cuda_mdbc.cu
-  cuda_neighbours.cu)
+  cuda_neighbours.cu
+  cuda_shifting.cu)
 target_include_directories(sph_solver_cuda PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_solver_cuda PUBLIC sph_common CUDA::cudart_static)
 target_compile_options(sph_solver_cuda PRIVATE

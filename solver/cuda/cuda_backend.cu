@@ -11,6 +11,7 @@
 
 #include "common/eos.h"
 #include "common/error.h"
+#include "solver/cuda/cuda_shifting.h"
 
 namespace sph {
 
@@ -100,6 +101,8 @@ void CudaBackend::setup(const BackendSetup& s) {
   const uint64_t nc = uint64_t(grid_.nc[0]) * grid_.nc[1] * grid_.nc[2];
   if (nc >= (uint64_t(1) << kCellIndexBits))
     fail("the simulation domain has ", nc, " cells of 2h; the GPU backend takes at most 2^", kCellIndexBits, " - 1");
+  if (p.shifting.mode != ShiftMode::None && s.algorithm != StepAlgorithm::Symplectic)
+    fail("particle shifting is applied in the Symplectic corrector: it needs StepAlgorithm = 2 (Symplectic)");
   variant_ = select_variant(p);
   cell_bits_ = 1;
   while ((uint64_t(1) << cell_bits_) <= nc) ++cell_bits_;  // keys 0..nc (nc: flagged)
@@ -380,6 +383,11 @@ void CudaBackend::symplectic_predictor(double dt, const MotionStep* motions, int
 }
 
 void CudaBackend::symplectic_corrector(double dt, const MotionStep* motions, int motion_count) {
+  if (setup_.physics.shifting.mode != ShiftMode::None) {  // cuda_shifting.cu: adds the shift to x^n
+    time_begin(Pass::Shifting);
+    launch_shifting(ShiftingArgs{setup_.physics, grid_, view(), cell_start_.as<uint32_t>()}, dt, stream_);
+    time_end();
+  }
   time_begin(Pass::Integration);
   launch_symplectic_corrector(integration_args(), dt, stream_);
   move_boundaries(motions, motion_count);
@@ -455,6 +463,7 @@ void CudaBackend::drain_timings() {
         case Pass::Interaction: timings_.interaction += s; break;
         case Pass::Integration: timings_.integration += s; break;
         case Pass::BoundaryCorrection: timings_.boundary_correction += s; break;
+        case Pass::Shifting: timings_.shifting += s; break;
       }
     }
     free_events_.push_back(t.begin);

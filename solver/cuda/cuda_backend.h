@@ -51,7 +51,7 @@ class CudaBackend final : public Backend {
 
  private:
   // Passes timed with CUDA events; read back (no extra sync) at the next interaction sync.
-  enum class Pass { Neighbours, BoundaryCorrection, Interaction, Integration };
+  enum class Pass { Neighbours, BoundaryCorrection, Interaction, Integration, Shifting };
   struct PendingTiming {
     Pass pass;
     cudaEvent_t begin, end;

@@ -107,12 +107,11 @@ inline BuiltCase rocking_tank_with_exclusions_case() {
   return bc;
 }
 
-// The still-water tank with mDBC walls: every wall particle's normal points to the closest
-// point of the tank's inner box (floor z = 0, walls x = 0 and x = 0.5), as gencase makes them.
-inline BuiltCase still_water_mdbc_case(SlipMode slip) {
-  BuiltCase bc = still_water_case();
+// mDBC walls for a case built by build_tank with an open box tank [0, length] x [0, ...):
+// every wall particle's normal points to the closest point of the tank's inner box (floor
+// z = 0, walls x = 0 and x = length), as gencase makes them.
+inline BuiltCase with_box_mdbc_normals(BuiltCase bc, double length, SlipMode slip) {
   ParticleArrays& p = bc.particles;
-  const double length = 0.5;
   p.normal.assign(p.size(), Vec3f{});
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] == uint8_t(ParticleType::Fluid)) continue;
@@ -125,5 +124,8 @@ inline BuiltCase still_water_mdbc_case(SlipMode slip) {
   bc.cd.parameters.slip_mode = slip;
   return bc;
 }
+
+// The still-water tank (0.5 m long) with mDBC walls.
+inline BuiltCase still_water_mdbc_case(SlipMode slip) { return with_box_mdbc_normals(still_water_case(), 0.5, slip); }
 
 }  // namespace sph::test

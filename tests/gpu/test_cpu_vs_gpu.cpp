@@ -99,5 +99,38 @@ TEST(CpuVsGpu, RockingTankWithExclusions) {
   expect_same_fields("rocking tank", rocking_tank_with_exclusions_case(), 3);
 }
 
+// Particle shifting (physics/shifting.h), the pass at the start of the Symplectic corrector:
+// full mode with the free-surface check on the 2D dam break (DBC walls, the fixed 2D
+// variant, and new mDBC walls), mode 1 on the 3D dam break (no shift next to walls). The CPU
+// first runs the case without shifting too: the shift must move particles by at least
+// 1e-2 dp, a hundred times the comparison's 1e-4 dp, so that a backend that skipped or
+// botched it would fail.
+void expect_same_fields_with_shifting(const char* name, BuiltCase bc, int mode, double tfs) {
+  if (!gpu_backend_available()) GTEST_SKIP() << "no CUDA device (or no CUDA backend in this build)";
+  const BuiltCase plain = bc;
+  bc.cd.parameters.shifting = mode;
+  bc.cd.parameters.shift_tfs = tfs;
+  {
+    auto a = make_cpu_backend(), b = make_cpu_backend();
+    const SteppedRun with = run_steps(*a, bc.cd, bc.particles, kSteps);
+    const SteppedRun without = run_steps(*b, plain.cd, plain.particles, kSteps);
+    const FieldDiff d = compare_fields(with.particles, without.particles, bc.particles);
+    std::printf("%s: with against without shifting (CPU): max |dx| = %.3g dp\n", name, d.pos / bc.cd.constants.dp);
+    ASSERT_TRUE(d.same_ids);
+    EXPECT_GT(d.pos, 1e-2 * bc.cd.constants.dp);
+  }
+  expect_same_fields(name, bc);
+}
+TEST(CpuVsGpu, DamBreak2DShiftingFull) {
+  expect_same_fields_with_shifting("dam break 2D, Shifting 3, ShiftTFS 1.5", dam_break_case(), 3, 1.5);
+}
+TEST(CpuVsGpu, DamBreak2DNewMdbcShiftingFull) {
+  expect_same_fields_with_shifting("dam break 2D, new mDBC no-slip, Shifting 3, ShiftTFS 1.5",
+                                   with_box_mdbc_normals(dam_break_case(), 0.4, SlipMode::NoSlip), 3, 1.5);
+}
+TEST(CpuVsGpu, DamBreak3DShiftingNoBound) {
+  expect_same_fields_with_shifting("dam break 3D, Shifting 1, ShiftTFS 2.75", dam_break_3d_case(), 1, 2.75);
+}
+
 }  // namespace
 }  // namespace sph::test

@@ -1,0 +1,21 @@
+#pragma once
+// The CUDA backend's particle-shifting pass (solver/physics/shifting.h), as the CPU's
+// cpu/cpu_shifting.cpp: launched by the Symplectic corrector only when Shifting != 0.
+#include <cuda_runtime.h>
+
+#include "solver/cuda/device_particles.h"
+
+namespace sph {
+
+struct ShiftingArgs {
+  PhysicsParams p;
+  CellGrid grid;
+  DeviceParticles d;
+  const uint32_t* cell_start = nullptr;  // of the last sort (the corrector's neighbour list)
+};
+
+// For every active fluid particle: the shifting sums at its current (n+1/2) position and its
+// shift added to x^n (pos_pre). Reads pos, velrho, boundmode; writes pos_pre only.
+void launch_shifting(const ShiftingArgs& a, double dt, cudaStream_t s);
+
+}  // namespace sph

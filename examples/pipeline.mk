@@ -5,6 +5,7 @@
 #   DP=...        particle spacing          DEVICE=cpu|gpu   backend (default cpu)
 #   TMAX=...      simulated time (s)        TOUT=...         snapshot interval (s)
 #   THREADS=N     CPU threads (default: all) WORK=DIR        output folder (default out)
+#   DEF=FILE      the case definition gencase reads (default CASE_Def.xml)
 ROOT     := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
 BIN      ?= $(ROOT)/build/bin
 PY       ?= /usr/bin/python3
@@ -13,6 +14,7 @@ DEVICE   ?= cpu
 THREADS  ?=
 WORK     ?= out
 GENCASE_FLAGS ?=
+DEF      ?= $(CASE)_Def.xml
 
 CASEDIR := $(WORK)/case
 RUNDIR  := $(WORK)/run
@@ -21,7 +23,7 @@ RUNDIR  := $(WORK)/run
 all: check
 
 gencase:
-	$(BIN)/gencase $(CASE)_Def.xml $(CASEDIR)/$(CASE) $(if $(DP),-dp $(DP)) $(GENCASE_FLAGS)
+	$(BIN)/gencase $(DEF) $(CASEDIR)/$(CASE) $(if $(DP),-dp $(DP)) $(GENCASE_FLAGS)
 
 solve: gencase
 	$(BIN)/solve $(CASEDIR)/$(CASE) $(RUNDIR) --device $(DEVICE) --tmax $(TMAX) --tout $(TOUT) \

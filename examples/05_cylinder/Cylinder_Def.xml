@@ -112,7 +112,9 @@
       <parameter key="ViscoBoundFactor" value="1" comment="must be 1 with the new mDBC" />
       <parameter key="DensityDT" value="1" comment="Molteni: no hydrostatic gradient to keep" />
       <parameter key="DensityDTvalue" value="0.1" />
-      <parameter key="Shifting" value="0" />
+      <parameter key="Shifting" value="0" comment="0:none, 1:ignore boundaries, 2:ignore fixed boundaries, 3:full (make SHIFTING=3)" />
+      <parameter key="ShiftCoef" value="-2" comment="A = |ShiftCoef| in D = A h |u| dt" />
+      <parameter key="ShiftTFS" value="0" comment="free-surface threshold on div r (0: no check; make SHIFTTFS=...)" />
       <parameter key="CoefDtMin" value="0.05" />
       <parameter key="DtIni" value="0" units_comment="seconds" />
       <parameter key="DtMin" value="0" units_comment="seconds" />

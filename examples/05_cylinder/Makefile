@@ -6,6 +6,8 @@
 #                             0.41/81, 0.41/121, 0.41/161): rows dp/2 from both plates, whole rows per period
 #   make DEVICE=gpu           run on the GPU (default: cpu)
 #   make TMAX=5               simulated time (s); the check averages over its second half
+#   make SHIFTING=3           particle shifting (0 none, 1 ignore boundaries, 2 ignore fixed, 3 full),
+#                             SHIFTTFS=1.5 its free-surface threshold (default 0: no free surface here)
 #   make vtk                  also write VTK files of the snapshots (ParaView)
 #   make check                compare Cd with the benchmark (runs everything it needs)
 #   make clean
@@ -18,7 +20,23 @@ THREADS  ?= 1
 # global mk of the cylinder: mkbound 1 + 10 (fluidcount 9 + 1)
 CYL_MK  := 11
 
+# SHIFTING/SHIFTTFS: gencase reads a copy of the definition with those parameters set.
+SHIFTING ?=
+SHIFTTFS ?= 0
+ifneq ($(SHIFTING),)
+DEF := $(WORK)/$(CASE)_Def.xml
+endif
+
 include ../pipeline.mk
+
+ifneq ($(SHIFTING),)
+.PHONY: shifting_def
+gencase: shifting_def
+shifting_def:
+	mkdir -p $(WORK)
+	sed -e 's|key="Shifting" value="[0-9]*"|key="Shifting" value="$(SHIFTING)"|' \
+	    -e 's|key="ShiftTFS" value="[0-9.]*"|key="ShiftTFS" value="$(SHIFTTFS)"|' $(CASE)_Def.xml > $(DEF)
+endif
 
 vtk: solve
 	$(BIN)/partvtk $(RUNDIR) --out $(WORK)/vtk --quiet

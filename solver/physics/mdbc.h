@@ -70,11 +70,13 @@ struct MdbcGhostSums {
   R rho_ref;          // the reference density of b (see above)
   R A[N][N] = {};
   R b[N] = {};
-  R sum_vw = 0;       // S: the Shepard kernel sum (= A[0][0], kept by name)
-  R sum_mw = 0;       // sum V (rho - rho_ref) W (= b[0]); Shepard density = rho_ref + sum_mw / S
   R u_sum[3] = {};    // sum V W v_j (all three components; y is 0 in 2D)
   R sub = 0;          // -sum V (x_g - x_j) . gradW_gj: the divergence of position
   int count = 0;      // neighbours that contributed (r < 2h)
+
+  // S = sum V W, the Shepard kernel sum (A[0][0]); the Shepard density is rho_ref + b[0] / S.
+  SPH_HD R kernel_sum() const { return A[0][0]; }
+  SPH_HD R shepard_density() const { return rho_ref + b[0] / A[0][0]; }
 
   // d = x_g - x_j; w = W(|d|), f = F(|d|) (gradW_gj = f d); the caller has checked r < 2h.
   template <class T>
@@ -100,8 +102,6 @@ struct MdbcGhostSums {
       b[1 + k] += vdrho * gw[k];
       d_dot_gw += dj[k] * gw[k];  // (x_j - x_g) . gradW = -(x_g - x_j) . gradW
     }
-    sum_vw += vw;
-    sum_mw += vdrho * R(w);
     u_sum[0] += vw * R(v.x);
     u_sum[1] += vw * R(v.y);
     u_sum[2] += vw * R(v.z);
@@ -149,7 +149,7 @@ SPH_HD inline MdbcGhostSolve<D, R> mdbc_solve_ghost(const MdbcGhostSums<D, R>& s
                                                    bool condition_check) {
   constexpr int N = D + 1;
   MdbcGhostSolve<D, R> out;
-  const R shepard = s.sum_vw > R(0) ? s.rho_ref + s.sum_mw / s.sum_vw : R(0);
+  const R shepard = s.kernel_sum() > R(0) ? s.shepard_density() : R(0);
   SmallMatrix<N, R> ah;
   R bh[N];
   for (int i = 0; i < N; ++i) {
@@ -193,7 +193,7 @@ template <int D, class R, class T>
 SPH_HD inline MdbcOriginalResult<T> mdbc_original(const MdbcGhostSums<D, R>& s, const Vec3<T>& normal,
                                                   T rho0, T dp) {
   MdbcOriginalResult<T> out;
-  if (!(s.sum_vw > R(0))) {
+  if (!(s.kernel_sum() > R(0))) {
     out.rho = rho0;
     out.branch = MdbcBranch::Rho0NoNeighbours;
     return out;
@@ -274,8 +274,8 @@ SPH_HD inline MdbcNewResult<T> mdbc_new(const MdbcGhostSums<D, R>& s, const Vec3
     return out;
   }
   R rho_g;
-  if (s.sum_vw < R(kMdbcMinKernelSum)) {
-    const R shepard = s.rho_ref + s.sum_mw / s.sum_vw;  // sub > 0 implies a neighbour inside 2h, so S > 0
+  if (s.kernel_sum() < R(kMdbcMinKernelSum)) {
+    const R shepard = s.shepard_density();  // sub > 0 implies a neighbour inside 2h, so S > 0
     rho_g = shepard > R(p.rho0) ? shepard : R(p.rho0);
     out.branch = MdbcBranch::ShepardLowKernelSum;
   } else {
@@ -300,7 +300,7 @@ SPH_HD inline MdbcNewResult<T> mdbc_new(const MdbcGhostSums<D, R>& s, const Vec3
   // 3. Velocity: u_g by Shepard; no-slip mirrors it about the wall velocity.
   R u_b[3];
   for (int c = 0; c < 3; ++c) {
-    const R u_g = s.u_sum[c] / s.sum_vw;
+    const R u_g = s.u_sum[c] / s.kernel_sum();
     u_b[c] = p.no_slip ? R(2) * wall_u[c] - u_g : u_g;
   }
   out.tangential = mdbc_tangential<T>(u_b, nhat);

@@ -44,7 +44,7 @@ TEST(MdbcChecks, NeighbourOutsideSupportIgnored) {
 TEST(MdbcChecks, ZeroSubmersionSwitchesOff) {
   std::vector<FluidPoint> one{{Vec3d(0.1, 0, 0.2), 1005, kRho0 * kDp * kDp, {}}};
   const MdbcGhostSums<2> s = mdbc_test::gather<2>(one, Vec3d(0.1, 0, 0.2), KernelType::Wendland, kH);
-  EXPECT_GT(s.sum_vw, 0.0);
+  EXPECT_GT(s.kernel_sum(), 0.0);
   EXPECT_EQ(s.sub, 0.0);
   const auto nw = mdbc_new<2>(s, Vec3d(0, 0, kDp / 2), Vec3d(), Vec3d(), still_params());
   EXPECT_EQ(nw.branch, MdbcBranch::Off);
@@ -58,7 +58,7 @@ TEST(MdbcChecks, NearlyEmptyKernel) {
                                  kRho0 * kDp * kDp, {}}};
     const MdbcGhostSums<2> s = mdbc_test::gather<2>(one, Vec3d(), KernelType::Wendland, kH);
     ASSERT_EQ(s.count, 1);
-    ASSERT_LT(s.sum_vw, 0.1);
+    ASSERT_LT(s.kernel_sum(), 0.1);
     EXPECT_GT(s.sub, 0.0);
     const auto nw = mdbc_new<2>(s, Vec3d(0, 0, kDp / 2), Vec3d(), Vec3d(), still_params());
     EXPECT_EQ(nw.branch, MdbcBranch::ShepardLowKernelSum);
@@ -67,7 +67,7 @@ TEST(MdbcChecks, NearlyEmptyKernel) {
     const auto orig = mdbc_original<2>(s, Vec3d(0, 0, kDp / 2), kRho0, kDp);
     EXPECT_EQ(orig.branch, MdbcBranch::ShepardDet);
     EXPECT_NEAR(orig.rho, rho_j, 1e-9);
-    std::printf("[nearly empty] S = %.4g, rho_j %.0f -> new %.3f, original %.3f\n", s.sum_vw, rho_j,
+    std::printf("[nearly empty] S = %.4g, rho_j %.0f -> new %.3f, original %.3f\n", s.kernel_sum(), rho_j,
                 nw.rho, orig.rho);
   }
 }
@@ -78,7 +78,7 @@ TEST(MdbcChecks, ThinLineSingular) {
                                                     [](const Vec3d& x) { return std::fabs(x.z - 0.0) < 1e-12; });
   for (auto& p : line) { p.rho = 1003; p.mass = kRho0 * kDp * kDp; }
   const MdbcGhostSums<2> s = mdbc_test::gather<2>(line, Vec3d(0.001, 0, 0.5 * kDp), KernelType::Wendland, kH);
-  ASSERT_GE(s.sum_vw, 0.1);
+  ASSERT_GE(s.kernel_sum(), 0.1);
   const auto nw = mdbc_new<2>(s, Vec3d(0, 0, kDp / 2), Vec3d(), Vec3d(), still_params());
   EXPECT_EQ(nw.branch, MdbcBranch::ShepardDet);
   EXPECT_NEAR(nw.rho_ghost, 1003.0, 1e-9);
@@ -95,8 +95,8 @@ void check_condition_fires(double h, double gap) {
   for (auto& p : film) { p.rho = 1002; p.mass = kRho0 * std::pow(kDp, D); }
   const MdbcGhostSums<D> s = mdbc_test::gather<D>(film, Vec3d(), KernelType::Wendland, h);
   const MdbcGhostSolve<D, double> g = mdbc_solve_ghost(s, kDp, true);
-  std::printf("[condition %dD h=%.2fdp gap=%.2fdp] S = %.3f det = %.4g cond = %.1f\n", D, h / kDp, gap, s.sum_vw, g.det, g.condition);
-  EXPECT_GE(s.sum_vw, kMdbcMinKernelSum);
+  std::printf("[condition %dD h=%.2fdp gap=%.2fdp] S = %.3f det = %.4g cond = %.1f\n", D, h / kDp, gap, s.kernel_sum(), g.det, g.condition);
+  EXPECT_GE(s.kernel_sum(), kMdbcMinKernelSum);
   EXPECT_GE(std::fabs(g.det), kMdbcMinDet);
   EXPECT_GT(g.condition, kMdbcMaxCondition);
   const auto nw = mdbc_new<D>(s, Vec3d(0, 0, kDp / 2), Vec3d(), Vec3d(), still_params());

@@ -62,6 +62,7 @@ struct Parameters {
   int shifting = 0;
   double shift_coef = -2;
   double shift_tfs = 0;
+  int shift_correction = 0;     // not DualSPHysics's: 1 corrects the density for the shift
   double coef_dt_min = 0.05;
   double dt_ini = 0;            // resolved by gencase: h/c0 when 0 in the case
   double dt_min = 0;            // resolved by gencase: coef_dt_min*h/c0 when 0

@@ -32,9 +32,11 @@ void pass(CpuBackend& b, double dt) {
     ShiftAccum a;
     cells.for_each_neighbour(b.pos_[i], b.pos_.data(), support2, [&](uint32_t j, const Vec3d& dr, double r2) {
       if (j == i) return;
-      shift_pair<O>(p, neighbour(j), Vec3f(dr), float(r2), a);
+      shift_pair<O>(p, b.rho_[i], neighbour(j), Vec3f(dr), float(r2), a);
     });
-    b.pos_pre_[i] += shift_displacement(p, a, b.vel_[i], dt);
+    const Vec3d shift = shift_displacement(p, a, b.vel_[i], dt);
+    b.pos_pre_[i] += shift;
+    b.rho_pre_[i] += shift_density_change(p, a, b.rho_[i], shift);
   }
 }
 

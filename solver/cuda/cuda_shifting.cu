@@ -22,6 +22,7 @@ __global__ void __launch_bounds__(kBlock) shifting_kernel(ShiftingArgs a, double
   const float4 qi = d.pos[i];
   if (type_of(qi) != uint8_t(ParticleType::Fluid)) return;
   const bool has_boundmode = p.bound != BoundModel::DBC && d.boundmode;
+  const float4 vr = d.velrho[i];
   ShiftAccum acc;
   for_each_neighbour(a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi),
                      4.f * p.h * p.h, [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
@@ -31,12 +32,12 @@ __global__ void __launch_bounds__(kBlock) shifting_kernel(ShiftingArgs a, double
                        nj.rho = d.velrho[j].w;
                        if (nj.type == ParticleType::Fluid) nj.mass = p.mass_fluid;
                        else nj.mass = has_boundmode && boundmode_is_off(d.boundmode[j]) ? 0.f : p.mass_bound;
-                       shift_pair<O>(p, nj, dr, r2, acc);
+                       shift_pair<O>(p, vr.w, nj, dr, r2, acc);
                      });
-  const float4 vr = d.velrho[i];
   const Vec3d shift = shift_displacement(p, acc, Vec3f(vr.x, vr.y, vr.z), dt);
   const float4 pre = d.pos_pre[i];
   d.pos_pre[i] = cell_position_same_cell(a.grid, pre, absolute_position(a.grid, pre) + shift);
+  if (p.shifting.correct_density) d.velrho_pre[i].w += shift_density_change(p, acc, vr.w, shift);
 }
 
 }  // namespace

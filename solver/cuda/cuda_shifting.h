@@ -15,7 +15,8 @@ struct ShiftingArgs {
 };
 
 // For every active fluid particle: the shifting sums at its current (n+1/2) position and its
-// shift added to x^n (pos_pre). Reads pos, velrho, boundmode; writes pos_pre only.
+// shift added to x^n (pos_pre), with ShiftCorrection = 1 its density change added to rho^n
+// (velrho_pre.w). Reads pos, velrho, boundmode; writes pos_pre and velrho_pre.w.
 void launch_shifting(const ShiftingArgs& a, double dt, cudaStream_t s);
 
 }  // namespace sph

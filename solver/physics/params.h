@@ -34,6 +34,7 @@ struct ShiftingParams {
   float coef = 2;      // A = |ShiftCoef| in D = A h |u| dt
   float tfs = 0;       // ShiftTFS: free-surface threshold on div r (0: no check)
   float max_dist = 0;  // largest shift per step (0.1 dp)
+  bool correct_density = false;  // ShiftCorrection = 1: the density follows the shift
 };
 
 struct PhysicsParams {
@@ -110,6 +111,7 @@ inline PhysicsParams make_physics_params(const CaseDescription& cd, BoundModel b
   pp.shifting.coef = float(std::fabs(p.shift_coef));
   pp.shifting.tfs = float(p.shift_tfs);
   pp.shifting.max_dist = float(0.1 * c.dp);
+  pp.shifting.correct_density = p.shift_correction == 1;  // 0 or 1, checked by solve
   return pp;
 }
 

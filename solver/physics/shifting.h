@@ -24,6 +24,29 @@
 // particles with their mass and density, and shifts every fluid particle. Switched-off mDBC
 // particles (mass 0) take no part.
 //
+// ShiftCorrection = 1 (not DualSPHysics's, which leaves the density as it is): the density of
+// the shifted particle changes by
+//
+//   d rho_i = dr_s . sum_j V_j (rho_i + rho_j) gradW_ij = dr_s . (grad rho_i + 2 rho_i grad C_i),
+//   grad rho_i = sum_j V_j (rho_j - rho_i) gradW_ij.
+//
+// Why: the continuity equation is the time derivative of the kernel sum (d/dt sum_j m W_ij =
+// sum_j m v_ij . gradW_ij), so each particle's density follows its kernel sum, which the flow's
+// particle disorder raises. Shifting undoes the disorder and lowers the kernel sums, which the
+// continuity equation never sees: each cycle ratchets the density up (examples/05 at D/dp 8:
+// +7.6 kg/m^3 in 2 s in the closed channel while the kernel sums stay put). Over all particles
+// the shifts change the kernel sums by 2 sum_i dr_i . sum_j m_j gradW_ij, which the
+// 2 rho_i grad C_i term gives back. The form: the ALE continuity of a particle carried by
+// v + dr_s/dt, D rho/Dt = -rho div(v + dr_s/dt) + div(rho dr_s/dt) (as in delta-plus-SPH's
+// consistent shifting), with the solver's continuity for the first term and the symmetric sum
+// for the flux, gives sum_j V_j [2 rho_i dr_i + (rho_j - rho_i) dr_j] . gradW_ij; taking dr_j as
+// dr_i there (the error is a product of two differences) makes it one pass, the formula above.
+// (A second pass with the neighbours' dr_j gave the same mean density in 05.) grad rho alone
+// is the Taylor correction of Lind et al. (2012): zero for a uniform density, it leaves the
+// ratchet (05 at D/dp 8: 1007.4 against 1007.6 kg/m^3 at 2 s). The velocity is not corrected:
+// a Taylor term there does not conserve momentum and made 05's drag worse (Cd +5.8 % against
+// +2.3 % at D/dp 8).
+//
 // The backends gather the sums per fluid particle in a pass at the start of the Symplectic
 // corrector (positions and velocities at n+1/2, the neighbour list of the corrector's
 // interaction: DualSPHysics computes them in that interaction) and add dr_s to x^n, so that
@@ -42,6 +65,7 @@ struct ShiftAccum {
   Vec3f grad_c;          // sum_j V_j gradW_ij
   float div_r = 0;       // -sum_j V_j r_ij . gradW_ij
   bool blocked = false;  // a neighbour of a kind the mode excludes: no shift
+  Vec3f grad_rho;        // sum_j V_j (rho_j - rho_i) gradW_ij (ShiftCorrection = 1 only)
 };
 
 struct ShiftNeighbour {
@@ -55,10 +79,11 @@ SPH_HD SPH_INLINE bool shift_mode_excludes(ShiftMode mode, ParticleType type) {
   return mode == ShiftMode::NoBound || (mode == ShiftMode::NoFixed && type == ParticleType::Fixed);
 }
 
-// Fluid particle i with neighbour j (j != i), dr = r_ij = x_i - x_j, r2 = |dr|^2 < (2h)^2.
+// Fluid particle i (density rho_i) with neighbour j (j != i), dr = r_ij = x_i - x_j,
+// r2 = |dr|^2 < (2h)^2.
 template <class O>
-SPH_HD SPH_INLINE void shift_pair(const PhysicsParams& p, const ShiftNeighbour& nj, const Vec3f& dr, float r2,
-                                  ShiftAccum& a) {
+SPH_HD SPH_INLINE void shift_pair(const PhysicsParams& p, float rho_i, const ShiftNeighbour& nj, const Vec3f& dr,
+                                  float r2, ShiftAccum& a) {
   if (nj.mass == 0.f) return;
   if (shift_mode_excludes(p.shifting.mode, nj.type)) {
     a.blocked = true;
@@ -68,6 +93,7 @@ SPH_HD SPH_INLINE void shift_pair(const PhysicsParams& p, const ShiftNeighbour& 
   const float vol = nj.mass / nj.rho;
   a.grad_c += gradw * vol;
   a.div_r -= vol * dot(dr, gradw);
+  if (p.shifting.correct_density) a.grad_rho += gradw * (vol * (nj.rho - rho_i));
 }
 
 // The shift of fluid particle i from its sums, its velocity and the step.
@@ -83,6 +109,14 @@ SPH_HD SPH_INLINE Vec3d shift_displacement(const PhysicsParams& p, const ShiftAc
   const double len2 = norm2(dr), cap = double(s.max_dist);
   if (len2 > cap * cap) dr *= cap / sqrt(len2);
   return dr;
+}
+
+// The density change of fluid particle i for its shift (0 unless ShiftCorrection = 1).
+SPH_HD SPH_INLINE float shift_density_change(const PhysicsParams& p, const ShiftAccum& a, float rho_i,
+                                             const Vec3d& shift) {
+  if (!p.shifting.correct_density) return 0.f;
+  const Vec3f s(shift);
+  return dot(s, a.grad_rho) + 2.f * rho_i * dot(s, a.grad_c);
 }
 
 }  // namespace sph

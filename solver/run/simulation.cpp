@@ -83,6 +83,9 @@ void check_shifting(const Parameters& par, int dim) {
   if (par.shifting < 0 || par.shifting > 3)
     fail("Shifting = ", par.shifting, ": expected 0 (none), 1 (ignore boundaries), 2 (ignore fixed boundaries) or ",
          "3 (full)");
+  if (par.shift_correction != 0 && par.shift_correction != 1)
+    fail("ShiftCorrection = ", par.shift_correction, ": expected 0 (the shift leaves the density as it is, as ",
+         "DualSPHysics) or 1 (the density is corrected for the shift)");
   if (par.shifting == 0) return;
   if (par.step_algorithm != StepAlgorithm::Symplectic)
     fail("Shifting = ", par.shifting, " needs StepAlgorithm = 2 (Symplectic): the shift is applied in the ",
@@ -213,9 +216,10 @@ RunSummary run_simulation(const RunOptions& opt) {
     print_walls(l.pf.particles, cd.has_normals, name_of(case_bmodel, case_slip), opt.boundary, bmodel);
     if (par.shifting != 0)
       std::printf("solve: particle shifting: Shifting = %d (%s), A = |ShiftCoef| = %g, ShiftTFS = %g%s, at most "
-                  "0.1 dp per step\n",
+                  "0.1 dp per step, ShiftCorrection = %d (%s)\n",
                   par.shifting, shift_mode_name(par.shifting), std::fabs(par.shift_coef), par.shift_tfs,
-                  par.shift_tfs > 0 ? "" : " (no free-surface check)");
+                  par.shift_tfs > 0 ? "" : " (no free-surface check)", par.shift_correction,
+                  par.shift_correction ? "density corrected for the shift" : "density not corrected");
     if (l.restart) std::printf("solve: restart from %s at t = %.6g s, step %llu\n", opt.restart.c_str(), time,
                                (unsigned long long)step);
   }

@@ -135,4 +135,6 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"err_seed_outside.xml", 1, {"err_seed_outside.xml:28:", "outside the domain"}},
         ErrorCase{"err_unknown_parameter.xml", 1, {"err_unknown_parameter.xml:41:", "StepAlgorith", "did you mean 'StepAlgorithm'"}},
         ErrorCase{"err_shifting_out_of_range.xml", 1, {"err_shifting_out_of_range.xml:", "Shifting = 7 out of range 0..3"}},
+        ErrorCase{"err_shift_correction_out_of_range.xml", 1,
+                  {"err_shift_correction_out_of_range.xml:", "ShiftCorrection = 2 out of range 0..1"}},
         ErrorCase{"err_bad_normals.xml", 2, {"no valid normal", "mkbound 0"}}));

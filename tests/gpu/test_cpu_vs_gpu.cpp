@@ -104,8 +104,10 @@ TEST(CpuVsGpu, RockingTankWithExclusions) {
 // variant, and new mDBC walls), mode 1 on the 3D dam break (no shift next to walls). The CPU
 // first runs the case without shifting too: the shift must move particles by at least
 // 1e-2 dp, a hundred times the comparison's 1e-4 dp, so that a backend that skipped or
-// botched it would fail.
-void expect_same_fields_with_shifting(const char* name, BuiltCase bc, int mode, double tfs) {
+// botched it would fail. With ShiftCorrection = 1 the CPU also runs it with shifting but
+// without the correction: the densities must differ by at least 5 times the comparison's
+// 5e-5 rho0 (5.6e-4 rho0, 11 times, on this CPU).
+void expect_same_fields_with_shifting(const char* name, BuiltCase bc, int mode, double tfs, int correction = 0) {
   if (!gpu_backend_available()) GTEST_SKIP() << "no CUDA device (or no CUDA backend in this build)";
   const BuiltCase plain = bc;
   bc.cd.parameters.shifting = mode;
@@ -118,6 +120,18 @@ void expect_same_fields_with_shifting(const char* name, BuiltCase bc, int mode, 
     std::printf("%s: with against without shifting (CPU): max |dx| = %.3g dp\n", name, d.pos / bc.cd.constants.dp);
     ASSERT_TRUE(d.same_ids);
     EXPECT_GT(d.pos, 1e-2 * bc.cd.constants.dp);
+    if (correction) {
+      BuiltCase corrected = bc;
+      corrected.cd.parameters.shift_correction = correction;
+      auto c = make_cpu_backend();
+      const SteppedRun with_correction = run_steps(*c, corrected.cd, corrected.particles, kSteps);
+      const FieldDiff e = compare_fields(with_correction.particles, with.particles, bc.particles);
+      std::printf("%s: with against without ShiftCorrection %d (CPU): max |drho| = %.3g rho0\n", name, correction,
+                  e.rho / bc.cd.constants.rho0);
+      ASSERT_TRUE(e.same_ids);
+      EXPECT_GT(e.rho, 5 * 5e-5 * bc.cd.constants.rho0);
+      bc = corrected;
+    }
   }
   expect_same_fields(name, bc);
 }
@@ -127,6 +141,10 @@ TEST(CpuVsGpu, DamBreak2DShiftingFull) {
 TEST(CpuVsGpu, DamBreak2DNewMdbcShiftingFull) {
   expect_same_fields_with_shifting("dam break 2D, new mDBC no-slip, Shifting 3, ShiftTFS 1.5",
                                    with_box_mdbc_normals(dam_break_case(), 0.4, SlipMode::NoSlip), 3, 1.5);
+}
+TEST(CpuVsGpu, DamBreak2DNewMdbcShiftingFullDensityCorrection) {
+  expect_same_fields_with_shifting("dam break 2D, new mDBC no-slip, Shifting 3, ShiftTFS 1.5, ShiftCorrection 1",
+                                   with_box_mdbc_normals(dam_break_case(), 0.4, SlipMode::NoSlip), 3, 1.5, 1);
 }
 TEST(CpuVsGpu, DamBreak3DShiftingNoBound) {
   expect_same_fields_with_shifting("dam break 3D, Shifting 1, ShiftTFS 2.75", dam_break_3d_case(), 1, 2.75);

@@ -1,6 +1,7 @@
 // Particle shifting (solver/physics/shifting.h): the sums on a lattice against the lattice
 // sums of the kernel, the pair term and the CPU pass against a double-precision brute force,
-// the direction of the shift, the free-surface check and the boundary modes.
+// the direction of the shift, the free-surface check and the boundary modes; the density
+// correction (ShiftCorrection = 1) on a linear field and against the kernel sums' change.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -89,7 +90,7 @@ ShiftAccum header_sums(const PhysicsParams& p, const Cloud& c, size_t i) {
     nj.mass = c.mass[j];
     nj.rho = c.rho[j];
     nj.type = c.type[j];
-    shift_pair<KernelOnlyVariant<K>>(p, nj, Vec3f(dr), float(r2), a);
+    shift_pair<KernelOnlyVariant<K>>(p, c.rho[i], nj, Vec3f(dr), float(r2), a);
   }
   return a;
 }
@@ -155,26 +156,36 @@ TEST(Shifting, PairSumsMatchDoubleBruteForceOnARandomSet) {
     }
   c.mass[index_at(c, {0, 0, -dp})] = 0;  // a switched-off mDBC particle: takes no part
   for (KernelType k : {KernelType::Wendland, KernelType::CubicSpline}) {
-    const PhysicsParams p = params_2d(dp, hdp, k, ShiftMode::Full, 1.5);
-    double worst_grad = 0, worst_div = 0, worst_shift = 0;
+    PhysicsParams p = params_2d(dp, hdp, k, ShiftMode::Full, 1.5);
+    p.shifting.correct_density = true;
+    PhysicsParams plain = p;
+    plain.shifting.correct_density = false;
+    double worst_grad = 0, worst_div = 0, worst_shift = 0, worst_grad_rho = 0, worst_drho = 0;
     int checked = 0, surface = 0, capped = 0;
     for (double dt : {1e-3, 1e-2})  // the longer step reaches the 0.1 dp cap
     for (size_t i = 0; i < c.x.size(); ++i) {
       if (c.type[i] != ParticleType::Fluid || std::fabs(c.x[i].x) > 4 * dp) continue;
-      Vec3d g{};
-      double div = 0, abs_terms = 0;
+      Vec3d g{}, g_rho{};
+      double div = 0, abs_terms = 0, abs_rho_terms = 0;
       for (size_t j = 0; j < c.x.size(); ++j) {
         const Vec3d dr = c.x[i] - c.x[j];
         const double r = norm(dr);
         if (j == i || r >= 2 * h || c.mass[j] == 0) continue;
         const double vol = double(c.mass[j]) / double(c.rho[j]), f = kernel_f_double(k, h, r);
+        const double drho = double(c.rho[j]) - double(c.rho[i]);
         g += dr * (vol * f);
+        g_rho += dr * (vol * f * drho);
         div -= vol * f * r * r;
         abs_terms += vol * std::fabs(f) * r;
+        abs_rho_terms += vol * std::fabs(f * drho) * r;
       }
       const ShiftAccum a = sums(p, c, i);
       worst_grad = std::max(worst_grad, norm(Vec3d(a.grad_c) - g) / abs_terms);
       worst_div = std::max(worst_div, std::fabs(double(a.div_r) - div) / (abs_terms * dp));
+      worst_grad_rho = std::max(worst_grad_rho, norm(Vec3d(a.grad_rho) - g_rho) / abs_rho_terms);
+      const ShiftAccum a_plain = sums(plain, c, i);  // ShiftCorrection = 0: no gradient, no change
+      EXPECT_EQ(a_plain.grad_rho, Vec3f{});
+      EXPECT_EQ(a_plain.grad_c, a.grad_c);
       ++checked;
       // The displacement in double: D = 2 h |u| dt, ramp above ShiftTFS, cap 0.1 dp.
       const Vec3f vel{0.8f, 0.f, -0.3f};
@@ -189,18 +200,29 @@ TEST(Shifting, PairSumsMatchDoubleBruteForceOnARandomSet) {
       } else {
         ++surface;
       }
-      worst_shift = std::max(worst_shift, norm(shift_displacement(p, a, vel, dt) - ref) / dp);
+      const Vec3d shift = shift_displacement(p, a, vel, dt);
+      worst_shift = std::max(worst_shift, norm(shift - ref) / dp);
+      // d rho = dr_s . (grad rho + 2 rho_i grad C), on the double shift and sums.
+      const double rho_i = c.rho[i];
+      const double drho_ref = dot(ref, g_rho + g * (2 * rho_i));
+      const double drho_scale = norm(ref) * (abs_rho_terms + 2 * rho_i * abs_terms);
+      if (norm(ref) > 0)
+        worst_drho = std::max(worst_drho,
+                              std::fabs(double(shift_density_change(p, a, c.rho[i], shift)) - drho_ref) / drho_scale);
+      EXPECT_EQ(shift_density_change(plain, a, c.rho[i], shift), 0.f);
     }
     std::printf("%s: %d fluid particles (%d at the free surface, %d capped): worst |grad C - ref| %.2g of sum |terms|, "
-                "|div r - ref| %.2g, |shift - ref| %.2g dp\n",
+                "|div r - ref| %.2g, |shift - ref| %.2g dp, |grad rho - ref| %.2g of sum |terms|, |d rho - ref| %.2g\n",
                 k == KernelType::Wendland ? "Wendland" : "cubic", checked, surface, capped, worst_grad, worst_div,
-                worst_shift);
+                worst_shift, worst_grad_rho, worst_drho);
     EXPECT_GT(checked, 200);
     EXPECT_GT(surface, 10);  // the top rows
     EXPECT_GT(capped, 0);
     EXPECT_LT(worst_grad, 1e-5);
     EXPECT_LT(worst_div, 1e-5);
     EXPECT_LT(worst_shift, 2e-6);
+    EXPECT_LT(worst_grad_rho, 1e-5);
+    EXPECT_LT(worst_drho, 1e-5);
   }
 }
 
@@ -285,10 +307,142 @@ TEST(Shifting, BoundaryModesExcludeBoundaryNeighbours) {
   EXPECT_EQ(shift_of(ShiftMode::NoFixed, ParticleType::Fixed, m, far), far_full);
 }
 
+// (f) ShiftCorrection = 1 on a linear density field rho = rho0 + G . x: at a lattice site
+// grad rho is G times the lattice's div r / dim (the moment matrix -sum V F r r^T is
+// isotropic on a square lattice), i.e. G to the kernel's consistency error (2.6 % for
+// Wendland at h = 1.3 dp, from test (a)); off its site the Taylor part of the correction gives
+// the field's value at the shifted position, G . dr_s, to the same order; the whole change
+// adds 2 rho_i dr_s . grad C.
+TEST(Shifting, DensityCorrectionFollowsALinearField) {
+  const double dp = 0.01;
+  const Vec3d grad{100.0, 0, -60.0};  // kg/m^4: 1 and 0.6 kg/m^3 per dp
+  for (KernelType k : {KernelType::Wendland, KernelType::CubicSpline})
+    for (double hdp : {1.3, 2.0}) {
+      PhysicsParams p = params_2d(dp, hdp, k, ShiftMode::Full, 0);
+      p.shifting.correct_density = true;
+      auto field = [&](Cloud& c) {
+        for (size_t j = 0; j < c.x.size(); ++j) c.rho[j] = float(kRho0 + dot(grad, c.x[j]));
+      };
+      Cloud c = lattice(dp, 10, -10, 10);
+      field(c);
+      const size_t i = index_at(c, {0, 0, 0});
+      const ShiftAccum a = sums(p, c, i);
+      const Vec3d expected = grad * (double(a.div_r) / 2);
+      const double consistency = std::fabs(1 - double(a.div_r) / 2);
+      std::printf("%s h = %.1f dp: grad rho (%.4f, %.4f) against G (div r / 2) (%.4f, %.4f), consistency error %.3g\n",
+                  k == KernelType::Wendland ? "Wendland" : "cubic", hdp, a.grad_rho.x, a.grad_rho.z, expected.x,
+                  expected.z, consistency);
+      // V_j = m / rho_j varies with the field: a relative 2h |G| / rho0 = 3e-3 at most.
+      EXPECT_LT(norm(Vec3d(a.grad_rho) - expected), 5e-3 * norm(grad));
+      EXPECT_LT(norm(Vec3d(a.grad_rho) - grad), (consistency + 5e-3) * norm(grad));
+
+      const Vec3f vel{1.f, 0.f, 0.f};
+      for (const Vec3d off : {Vec3d{0.15 * dp, 0, 0}, Vec3d{-0.1 * dp, 0, 0.2 * dp}, Vec3d{0.05 * dp, 0, -0.1 * dp}}) {
+        Cloud d = c;
+        d.x[i] = off;
+        field(d);
+        const ShiftAccum b = sums(p, d, i);
+        const Vec3d s = shift_displacement(p, b, vel, 1e-3);
+        ASSERT_GT(norm(s), 0.01 * norm(off));
+        const double taylor = dot(Vec3d(s), Vec3d(b.grad_rho)), exact = dot(grad, s);
+        const double change = shift_density_change(p, b, d.rho[i], s);
+        const double disorder = 2 * double(d.rho[i]) * dot(s, Vec3d(b.grad_c));
+        std::printf("  offset (%.2f, %.2f) dp: Taylor %.4g against G . dr_s %.4g; + 2 rho dr_s . grad C %.4g\n",
+                    off.x / dp, off.z / dp, taylor, exact, disorder);
+        EXPECT_LT(std::fabs(taylor - exact), (consistency + 0.03) * norm(grad) * norm(s));
+        EXPECT_NEAR(change, taylor + disorder, 1e-5 * (std::fabs(taylor) + std::fabs(disorder)));
+        EXPECT_LT(disorder, 0.0);  // dr_s = -D grad C: the kernel sum falls as the particle goes back
+      }
+    }
+}
+
+// Sums of particle i with the minimum image on a doubly periodic square of side `side`.
+ShiftAccum periodic_sums(const PhysicsParams& p, const Cloud& c, size_t i, double side) {
+  ShiftAccum a;
+  for (size_t j = 0; j < c.x.size(); ++j) {
+    if (j == i) continue;
+    Vec3d dr = c.x[i] - c.x[j];
+    dr.x -= side * std::round(dr.x / side);
+    dr.z -= side * std::round(dr.z / side);
+    const double r2 = norm2(dr);
+    if (r2 >= 4.0 * double(p.h) * double(p.h)) continue;
+    ShiftNeighbour nj;
+    nj.mass = c.mass[j];
+    nj.rho = c.rho[j];
+    nj.type = c.type[j];
+    shift_pair<KernelOnlyVariant<KernelType::Wendland>>(p, c.rho[i], nj, Vec3f(dr), float(r2), a);
+  }
+  return a;
+}
+
+// (g) Why the correction has the 2 rho_i dr_s . grad C term. The continuity equation is the
+// time derivative of the kernel sum rho~_i = sum_j m W_ij, so each particle's density follows
+// its kernel sum; shifting a disordered set lowers the kernel sums, and a density that does not
+// follow climbs against them step after step (examples/05_cylinder/README.md). On a
+// doubly periodic jittered lattice of uniform density: the total change of the kernel sums
+// when every particle moves by its shift (double brute force) against the sum of the density
+// changes; the Taylor part alone (Lind et al. 2012) is zero for a uniform field.
+TEST(Shifting, DensityCorrectionRestoresTheKernelSumsChange) {
+  const double dp = 0.01, hdp = 1.3, h = hdp * dp;
+  const int n = 24;
+  const double side = n * dp;
+  PhysicsParams p = params_2d(dp, hdp, KernelType::Wendland, ShiftMode::Full, 0);
+  p.shifting.correct_density = true;
+  const KernelCoeffs<double> kc = make_kernel_coeffs<double>(KernelType::Wendland, 2, h);
+  auto kernel_sums = [&](const std::vector<Vec3d>& x) {
+    double total = 0;
+    for (size_t i = 0; i < x.size(); ++i)
+      for (size_t j = 0; j < x.size(); ++j) {
+        Vec3d dr = x[i] - x[j];
+        dr.x -= side * std::round(dr.x / side);
+        dr.z -= side * std::round(dr.z / side);
+        const double r = norm(dr);
+        if (r < 2 * h) total += kRho0 * dp * dp * wendland_w(kc, r);
+      }
+    return total;
+  };
+  for (double amp : {0.1, 0.25}) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> jitter(-amp * dp, amp * dp);
+    Cloud c;
+    for (int iz = 0; iz < n; ++iz)
+      for (int ix = 0; ix < n; ++ix)
+        c.add({ix * dp + jitter(rng), 0, iz * dp + jitter(rng)}, ParticleType::Fluid, float(kRho0 * dp * dp));
+    const double ks0 = kernel_sums(c.x);
+    const Vec3f vel{0.5f, 0.f, 0.2f};
+    double error[2];
+    for (int k = 0; k < 2; ++k) {
+      const double dt = k == 0 ? 2e-4 : 2e-5;  // shifts of ~1e-2 and ~1e-3 dp
+      std::vector<Vec3d> moved(c.x.size());
+      double sum_change = 0, sum_taylor = 0, largest = 0;
+      for (size_t i = 0; i < c.x.size(); ++i) {
+        const ShiftAccum a = periodic_sums(p, c, i, side);
+        const Vec3d s = shift_displacement(p, a, vel, dt);
+        moved[i] = c.x[i] + s;
+        sum_change += shift_density_change(p, a, c.rho[i], s);
+        sum_taylor += dot(Vec3d(a.grad_rho), s);
+        largest = std::max(largest, norm(s));
+      }
+      const double ks_change = kernel_sums(moved) - ks0;
+      error[k] = sum_change / ks_change - 1;
+      std::printf("jitter %.2f dp, dt %.0e s: largest shift %.2g dp; kernel sums change %.5g, density changes %.5g "
+                  "(%+.2f %%), Taylor part alone %.2g kg/m^3\n",
+                  amp, dt, largest / dp, ks_change, sum_change, 100 * error[k], sum_taylor);
+      EXPECT_LT(ks_change, 0.0);  // shifting orders the set: the kernel sums fall
+      EXPECT_EQ(sum_taylor, 0.0);  // uniform density: rho_j - rho_i = 0 exactly
+    }
+    // First order in the shift: the difference is the second-order term, 10x smaller at dt / 10.
+    EXPECT_LT(std::fabs(error[0]), 0.03);
+    EXPECT_LT(std::fabs(error[1]), 0.003);
+  }
+}
+
 // The CPU pass: walk over the cell list (periodic in x, walls, a free surface), the shift of
 // each fluid particle added to x^n, against a double brute force over all particles
-// (minimum image across the period); boundary particles and x itself stay.
-TEST(Shifting, CpuPassMatchesBruteForce) {
+// (minimum image across the period); boundary particles and x itself stay. With
+// ShiftCorrection = 1 (random fluid densities) the density change added to rho^n against the
+// same brute force; without it rho^n stays.
+void expect_cpu_pass_matches_brute_force(int correction) {
   TankSpec t;
   t.dp = 0.02;
   t.length = 0.4;
@@ -300,14 +454,16 @@ TEST(Shifting, CpuPassMatchesBruteForce) {
     cd.parameters.shifting = 3;
     cd.parameters.shift_tfs = 1.5;
   });
+  bc.cd.parameters.shift_correction = correction;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> jitter(-0.25 * t.dp, 0.25 * t.dp);
-  std::uniform_real_distribution<float> speed(-1.f, 1.f);
+  std::uniform_real_distribution<float> speed(-1.f, 1.f), dens(990.f, 1010.f);
   ParticleArrays& p0 = bc.particles;
   for (size_t i = 0; i < p0.size(); ++i) {
     if (p0.type[i] != uint8_t(ParticleType::Fluid)) continue;
     p0.pos[i] += Vec3d{jitter(rng), 0, jitter(rng)};
     p0.vel[i] = {speed(rng), 0.f, speed(rng)};
+    p0.rho[i] = dens(rng);
   }
   BackendSetup st;
   st.physics = make_physics_params(bc.cd, BoundModel::DBC);
@@ -319,11 +475,13 @@ TEST(Shifting, CpuPassMatchesBruteForce) {
   st.exclusion.rho_max = 1e6;
   st.threads = 2;
   ASSERT_EQ(st.physics.shifting.mode, ShiftMode::Full);
+  ASSERT_EQ(st.physics.shifting.correct_density, correction == 1);
   CpuBackend b;
   b.setup(st);
   b.upload(p0);
   b.build_neighbours();
   const std::vector<Vec3d> pos = b.pos_, pre = b.pos_pre_;
+  const std::vector<float> rho_pre = b.rho_pre_;
   const double dt = 1e-2;  // caps some shifts at 0.1 dp, not all
   cpu_shifting_pass(b, dt);
   EXPECT_EQ(b.pos_, pos);
@@ -331,16 +489,19 @@ TEST(Shifting, CpuPassMatchesBruteForce) {
   const PhysicsParams& p = st.physics;
   const double h = p.h, period = t.length;
   int fluid = 0, shifted = 0, surface = 0, capped = 0;
-  double worst = 0;
+  double worst = 0, worst_drho = 0, largest_drho = 0;
   for (size_t i = 0; i < b.size(); ++i) {
     const Vec3d moved = b.pos_pre_[i] - pre[i];
+    const double drho = double(b.rho_pre_[i]) - double(rho_pre[i]);
     if (b.type_[i] != uint8_t(ParticleType::Fluid)) {
       EXPECT_EQ(moved, Vec3d{});
+      EXPECT_EQ(drho, 0.0);
       continue;
     }
     ++fluid;
-    Vec3d g{};
-    double div = 0;
+    Vec3d g{}, g_rho{};
+    double div = 0, scale = 0;
+    const double rho_i = b.rho_[i];
     for (size_t j = 0; j < b.size(); ++j) {
       Vec3d dr = pos[i] - pos[j];
       dr.x -= period * std::round(dr.x / period);
@@ -350,7 +511,9 @@ TEST(Shifting, CpuPassMatchesBruteForce) {
       const double vol = double(fl ? p.mass_fluid : p.mass_bound) / double(b.rho_[j]);
       const double f = kernel_f_double(KernelType::Wendland, h, r);
       g += dr * (vol * f);
+      g_rho += dr * (vol * f * (double(b.rho_[j]) - rho_i));
       div -= vol * f * r * r;
+      scale += vol * std::fabs(f) * r * (std::fabs(double(b.rho_[j]) - rho_i) + 2 * rho_i);
     }
     if (std::fabs(div - 1.5) < 1e-4) continue;
     Vec3d ref{};
@@ -365,15 +528,29 @@ TEST(Shifting, CpuPassMatchesBruteForce) {
       ++surface;
     }
     worst = std::max(worst, norm(moved - ref) / t.dp);
+    const double drho_ref = correction ? dot(ref, g_rho + g * (2 * rho_i)) : 0.0;
+    largest_drho = std::max(largest_drho, std::fabs(drho_ref));
+    if (!correction || norm(ref) == 0) {
+      EXPECT_EQ(drho, 0.0);
+    } else {  // less the rounding of rho^n + d rho in float (half an ulp, 3e-5 at 1000 kg/m^3)
+      const double err = std::max(0.0, std::fabs(drho - drho_ref) - 1e-4);
+      worst_drho = std::max(worst_drho, err / (norm(ref) * scale));
+    }
   }
-  std::printf("CPU pass: %d fluid particles, %d shifted (%d capped), %d at the free surface; worst |shift - ref| "
-              "%.2g dp\n", fluid, shifted, capped, surface, worst);
+  std::printf("CPU pass, ShiftCorrection %d: %d fluid particles, %d shifted (%d capped), %d at the free surface; "
+              "worst |shift - ref| %.2g dp; largest |d rho| %.3g kg/m^3, worst |d rho - ref| %.2g of its scale\n",
+              correction, fluid, shifted, capped, surface, worst, largest_drho, worst_drho);
   EXPECT_GT(shifted, fluid / 2);
   EXPECT_GT(capped, 0);
   EXPECT_LT(capped, shifted / 2);
   EXPECT_GT(surface, 10);
   EXPECT_LT(worst, 2e-6);
+  EXPECT_LT(worst_drho, 1e-4);
+  if (correction) EXPECT_GT(largest_drho, 0.1);
 }
+
+TEST(Shifting, CpuPassMatchesBruteForce) { expect_cpu_pass_matches_brute_force(0); }
+TEST(Shifting, CpuPassWithDensityCorrectionMatchesBruteForce) { expect_cpu_pass_matches_brute_force(1); }
 
 }  // namespace
 }  // namespace sph::test

@@ -83,8 +83,9 @@ TEST(SolveCli, BadInputFailsWithAMessage) {
   EXPECT_NE(slurp(err).find("tiny.bin"), std::string::npos) << slurp(err);
 }
 
-// Shifting takes DualSPHysics's modes 0-3 and the Symplectic scheme: other values exit 1
-// naming the key, the value and what is expected, before any snapshot is written; mode 3 runs.
+// Shifting takes DualSPHysics's modes 0-3 and the Symplectic scheme, ShiftCorrection 0 or 1:
+// other values exit 1 naming the key, the value and what is expected, before any snapshot is
+// written; mode 3 runs, with and without the density correction.
 TEST(SolveCli, ShiftingIsValidated) {
   const std::string dir = scratch_dir("cli_shifting");
   const std::string err = dir + "/err.txt";
@@ -106,13 +107,23 @@ TEST(SolveCli, ShiftingIsValidated) {
     p.shifting = 3;
     p.shift_tfs = 2.5;  // above the 2D maximum of div r
   }, "ShiftTFS = 2.5: expected 0");
+  refused("correction", [](Parameters& p) {
+    p.shifting = 3;
+    p.shift_correction = 2;
+  }, "ShiftCorrection = 2: expected 0 (the shift leaves the density as it is");
+  refused("correction_unshifted", [](Parameters& p) { p.shift_correction = -1; }, "ShiftCorrection = -1: expected 0");
 
-  BuiltCase c = tiny();
-  c.cd.parameters.shifting = 3;
-  c.cd.parameters.shift_tfs = 1.5;
-  const std::string casep = write_case(c, dir + "/full", "tiny");
-  EXPECT_EQ(run(casep + " " + dir + "/out_full --device cpu --tmax 0.01 --threads 1 --quiet", err), 0) << slurp(err);
-  EXPECT_TRUE(fs::exists(dir + "/out_full/Part_0001.bin"));
+  for (int correction : {0, 1}) {
+    BuiltCase c = tiny();
+    c.cd.parameters.shifting = 3;
+    c.cd.parameters.shift_tfs = 1.5;
+    c.cd.parameters.shift_correction = correction;
+    const std::string name = "full" + std::to_string(correction);
+    const std::string casep = write_case(c, dir + "/" + name, "tiny");
+    EXPECT_EQ(run(casep + " " + dir + "/out_" + name + " --device cpu --tmax 0.01 --threads 1 --quiet", err), 0)
+        << slurp(err);
+    EXPECT_TRUE(fs::exists(dir + "/out_" + name + "/Part_0001.bin"));
+  }
 }
 
 }  // namespace

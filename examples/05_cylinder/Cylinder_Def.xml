@@ -115,6 +115,7 @@
       <parameter key="Shifting" value="0" comment="0:none, 1:ignore boundaries, 2:ignore fixed boundaries, 3:full (make SHIFTING=3)" />
       <parameter key="ShiftCoef" value="-2" comment="A = |ShiftCoef| in D = A h |u| dt" />
       <parameter key="ShiftTFS" value="0" comment="free-surface threshold on div r (0: no check; make SHIFTTFS=...)" />
+      <parameter key="ShiftCorrection" value="1" comment="1: the density is corrected for the shift (without it the closed channel's mean density climbs; make SHIFTCORR=0)" />
       <parameter key="CoefDtMin" value="0.05" />
       <parameter key="DtIni" value="0" units_comment="seconds" />
       <parameter key="DtMin" value="0" units_comment="seconds" />

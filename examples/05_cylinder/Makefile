@@ -7,7 +7,8 @@
 #   make DEVICE=gpu           run on the GPU (default: cpu)
 #   make TMAX=5               simulated time (s); the check averages over its second half
 #   make SHIFTING=3           particle shifting (0 none, 1 ignore boundaries, 2 ignore fixed, 3 full),
-#                             SHIFTTFS=1.5 its free-surface threshold (default 0: no free surface here)
+#                             SHIFTTFS=1.5 its free-surface threshold (default 0: no free surface here),
+#                             SHIFTCORR=0 without the density correction (the case's ShiftCorrection = 1)
 #   make vtk                  also write VTK files of the snapshots (ParaView)
 #   make check                compare Cd with the benchmark (runs everything it needs)
 #   make clean
@@ -20,9 +21,10 @@ THREADS  ?= 1
 # global mk of the cylinder: mkbound 1 + 10 (fluidcount 9 + 1)
 CYL_MK  := 11
 
-# SHIFTING/SHIFTTFS: gencase reads a copy of the definition with those parameters set.
+# SHIFTING/SHIFTTFS/SHIFTCORR: gencase reads a copy of the definition with those parameters set.
 SHIFTING ?=
 SHIFTTFS ?= 0
+SHIFTCORR ?= 1
 ifneq ($(SHIFTING),)
 DEF := $(WORK)/$(CASE)_Def.xml
 endif
@@ -35,7 +37,8 @@ gencase: shifting_def
 shifting_def:
 	mkdir -p $(WORK)
 	sed -e 's|key="Shifting" value="[0-9]*"|key="Shifting" value="$(SHIFTING)"|' \
-	    -e 's|key="ShiftTFS" value="[0-9.]*"|key="ShiftTFS" value="$(SHIFTTFS)"|' $(CASE)_Def.xml > $(DEF)
+	    -e 's|key="ShiftTFS" value="[0-9.]*"|key="ShiftTFS" value="$(SHIFTTFS)"|' \
+	    -e 's|key="ShiftCorrection" value="[0-9]*"|key="ShiftCorrection" value="$(SHIFTCORR)"|' $(CASE)_Def.xml > $(DEF)
 endif
 
 vtk: solve

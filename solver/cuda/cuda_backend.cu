@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 
 #include "common/eos.h"
@@ -73,13 +72,6 @@ CudaBackend::CudaBackend() {
   }
   pending_.reserve(kEventPool / 2);
   scalars_.allocate(sizeof(DeviceScalars));
-  // A tuning knob for benchmarks, not a physics option: the result does not depend on it.
-  if (const char* v = std::getenv("SPH_CUDA_READY_LANES")) {
-    const int lanes = std::atoi(v);
-    if (lanes < 1 || lanes > 32)
-      fail("environment variable SPH_CUDA_READY_LANES = ", v, ": expected a whole number from 1 to 32");
-    ready_lanes_ = lanes;
-  }
 }
 
 CudaBackend::~CudaBackend() {
@@ -321,7 +313,6 @@ void CudaBackend::boundary_correction(Stage stage, const MotionStep* motions, in
   a.d = view();
   a.cell_start = cell_start_.as<uint32_t>();
   a.cell_has_fluid = cell_has_fluid_.as<uint8_t>();
-  a.ready_lanes = ready_lanes_;
   cuda_check(cudaMemsetAsync(mdbc_counts_.as<void>(), 0, kBoundModeCount * sizeof(uint32_t), stream_),
              "cudaMemsetAsync");
   launch_mdbc(a, m, motion_of_mk_.as<int>(), mk_count_, mdbc_counts_.as<uint32_t>(), stream_);
@@ -348,7 +339,6 @@ InteractionResult CudaBackend::interact() {
   a.d = view();
   a.cell_start = cell_start_.as<uint32_t>();
   a.dt_all_particles = setup_.dt_all_particles;
-  a.ready_lanes = ready_lanes_;
   a.out = dev;
   launch_interaction(variant_, a, stream_);
   time_end();

@@ -72,7 +72,6 @@ class CudaBackend final : public Backend {
   BackendSetup setup_;
   CellGrid grid_;
   int variant_ = -1;
-  int ready_lanes_ = 24;  // SPH_CUDA_READY_LANES (solver/README.md)
   uint32_t n_ = 0;
   int cell_bits_ = 1;
   cudaStream_t stream_ = nullptr;

@@ -6,7 +6,6 @@
 #include "solver/cuda/device_memory.h"
 #include "solver/cuda/device_particles.h"
 #include "solver/cuda/neighbour_walk.cuh"
-#include "solver/cuda/neighbour_queue.cuh"
 #include "solver/physics/boundmode.h"
 
 namespace sph {
@@ -14,7 +13,6 @@ namespace sph {
 namespace {
 
 constexpr int kBlock = 128;
-constexpr int kPairSlots = 8;  // queued pairs per thread (neighbour_queue.cuh): 16 KiB a block
 
 // Whether a variant can run laminar+SPS (so the SPS pass is compiled only where it may run).
 template <class O>
@@ -111,17 +109,14 @@ __global__ void __launch_bounds__(kBlock) interaction_kernel(InteractionArgs a) 
   }
   FluidAccum acc;
   BoundAccum bacc;
-  __shared__ float4 queue[kPairSlots * kBlock];
-  // A fluid particle pairs with every neighbour, a boundary particle with fluid ones only.
-  for_each_neighbour_in_step<kPairSlots>(
-      a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi), support2,
-      fluid || bound, a.ready_lanes, queue + threadIdx.x, kBlock,
-      [&](uint32_t j, const float4& q) { return j != i && (fluid || type_of(q) == fluid_type); },
-      [&](uint32_t j, uint8_t type_j, const Vec3f& dr, float r2) {
-        const bool fluid_j = type_j == fluid_type;
-        if (fluid) fluid_pair<O>(p, si, neighbour_data<O>(p, d, j, fluid_j, p.sps), dr, r2, acc);
-        else bound_pair<O>(p, vel, vr.w, neighbour_data<O>(p, d, j, fluid_j, false), dr, r2, bacc);
-      });
+  if (fluid || bound)
+    for_each_neighbour(a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi),
+                       support2, [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
+                         const bool fluid_j = type_of(q) == fluid_type;
+                         if (j == i || !(fluid || fluid_j)) return;
+                         if (fluid) fluid_pair<O>(p, si, neighbour_data<O>(p, d, j, fluid_j, p.sps), dr, r2, acc);
+                         else bound_pair<O>(p, vel, vr.w, neighbour_data<O>(p, d, j, fluid_j, false), dr, r2, bacc);
+                       });
   float ace2 = 0, vel2 = 0, visc = 0;
   if (fluid) {
     d.acedrho[i] = make_float4(acc.acc.x, acc.acc.y, acc.acc.z, fluid_drho<O>(p, acc));

@@ -4,7 +4,7 @@
 // reconstruction of solver/physics/mdbc.h. Counts how many particles took each BoundMode.
 #include "solver/cuda/device_memory.h"
 #include "solver/cuda/device_particles.h"
-#include "solver/cuda/neighbour_queue.cuh"
+#include "solver/cuda/neighbour_walk.cuh"
 #include "solver/physics/boundmode.h"
 #include "solver/physics/mdbc.h"
 
@@ -13,7 +13,6 @@ namespace sph {
 namespace {
 
 constexpr int kBlock = 128;
-constexpr int kGhostSlots = 8;  // queued pairs per thread (neighbour_queue.cuh)
 
 __device__ __forceinline__ uint8_t boundmode_of(MdbcBranch br) { return uint8_t(1 + int(br)); }
 
@@ -59,14 +58,13 @@ __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionB
   // A ghost with no fluid in its 27 cells (a dry wall) skips the walk: the sums stay empty,
   // as the walk would leave them.
   const bool walk = corrected && stencil_has_fluid(grid, a.cell_has_fluid, cg);
-  __shared__ float4 queue[kGhostSlots * kBlock];
-  for_each_neighbour_in_step<kGhostSlots>(
-      grid, a.cell_start, d.pos, cg, Vec3f(xg - og), 4.f * p.h * p.h, walk, a.ready_lanes, queue + threadIdx.x,
-      kBlock, [&](uint32_t, const float4& q) { return type_of(q) == fluid; },
-      [&](uint32_t j, uint8_t, const Vec3f& dr, float) {
-        const float4 vr = d.velrho[j];
-        s.template add_neighbour<K, float>(p.kc, dr, p.mass_fluid, vr.w, Vec3f(vr.x, vr.y, vr.z));
-      });
+  if (walk)
+    for_each_neighbour(grid, a.cell_start, d.pos, cg, Vec3f(xg - og), 4.f * p.h * p.h,
+                       [&](uint32_t j, const Vec3f& dr, float, const float4& q) {
+                         if (type_of(q) != fluid) return;
+                         const float4 vr = d.velrho[j];
+                         s.template add_neighbour<K, float>(p.kc, dr, p.mass_fluid, vr.w, Vec3f(vr.x, vr.y, vr.z));
+                       });
   if (bound) {
     uint8_t mode = kBoundModeDbc;
     if (corrected) {

@@ -52,7 +52,6 @@ struct InteractionArgs {
   const uint32_t* cell_start = nullptr;  // CSR over cell keys 0..nc (nc: the flagged bucket)
   const uint8_t* cell_has_fluid = nullptr;  // mDBC: 1 where a cell holds fluid (this sort)
   bool dt_all_particles = false;
-  int ready_lanes = 24;  // the interaction runs its pair bodies when this many lanes have one queued
   DeviceScalars* out = nullptr;
 };
 

@@ -8,13 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <random>
 #include <tuple>
 #include <vector>
 
 #include "solver/cpu/cell_list.h"
-#include "solver/cuda/neighbour_queue.cuh"
 #include "solver/cuda/neighbour_walk.cuh"
 
 namespace sph {
@@ -96,77 +94,6 @@ TEST_P(GpuNeighbourWalk, SamePairsInSameOrderAsCpuCellList) {
   EXPECT_LT(worst, tol);
   EXPECT_GT(pairs, 10 * cells.active_count());  // the walk found neighbours at all
   EXPECT_LE(at_cutoff, pairs / 10000);           // and almost none sit at the cut-off
-}
-
-// The interaction's queued walk (neighbour_queue.cuh, here a single-lane warp) calls its body
-// for exactly the candidates for_each_neighbour finds and `accept` keeps, in the same order, with
-// the same r_ij to the bit and the neighbour's type, whatever the queue length, although it
-// skips the stencil cells out of reach; and it tests fewer candidates.
-template <int kSlots>
-void expect_queued_walk_matches(const CellGrid& grid, const std::vector<uint32_t>& start,
-                                const std::vector<float4>& rel, size_t active, float support2) {
-  size_t visits = 0, tested = 0, stencil = 0;
-  for (size_t i = 0; i < active; ++i) {
-    const CellCoord c = cell_coord_of_index(grid, cell_index_of(rel[i]));
-    auto accept = [&](uint32_t j, const float4& q) { return j != i && (j % 5 != 0 || type_of(q) == 1); };
-    std::vector<std::tuple<uint32_t, uint8_t, Vec3f, float>> plain, queued;
-    for_each_neighbour(grid, start.data(), rel.data(), c, offset_of(rel[i]), support2,
-                       [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
-                         if (accept(j, q)) plain.emplace_back(j, type_of(q), dr, r2);
-                       });
-    float4 queue[kSlots];
-    for_each_neighbour_in_step<kSlots>(grid, start.data(), rel.data(), c, offset_of(rel[i]), support2, true, 24,
-                                       queue, 1, accept, [&](uint32_t j, uint8_t type, const Vec3f& dr, float r2) {
-                                         queued.emplace_back(j, type, dr, r2);
-                                       });
-    ASSERT_EQ(plain.size(), queued.size()) << "particle " << i;
-    for (size_t k = 0; k < plain.size(); ++k) {
-      ASSERT_EQ(std::get<0>(plain[k]), std::get<0>(queued[k])) << "particle " << i << ", pair " << k;
-      ASSERT_EQ(std::get<1>(plain[k]), std::get<1>(queued[k]));
-      const Vec3f a = std::get<2>(plain[k]), b = std::get<2>(queued[k]);
-      ASSERT_TRUE(a.x == b.x && a.y == b.y && a.z == b.z) << "particle " << i << ", pair " << k;
-      ASSERT_EQ(std::get<3>(plain[k]), std::get<3>(queued[k]));
-    }
-    visits += plain.size();
-    StencilCursor reach, all;
-    while (reach.next_cell(grid, start.data(), c, offset_of(rel[i]), support2)) tested += reach.end - reach.j;
-    while (all.next_cell(grid, start.data(), c, offset_of(rel[i]), 1e30f)) stencil += all.end - all.j;
-  }
-  EXPECT_GT(visits, 10 * active);
-  // Expected for uniform particles: corners and edges out of reach cut 24% (3D), 9.5% (2D).
-  std::printf("[queued walk %dD] candidates tested / in the stencil = %.3f\n", grid.dim, double(tested) / double(stencil));
-  EXPECT_LT(double(tested), (grid.dim == 3 ? 0.85 : 0.95) * double(stencil));
-}
-
-TEST_P(GpuNeighbourWalk, QueuedWalkCallsTheSamePairsInTheSameOrder) {
-  const WalkCase s = GetParam();
-  const Vec3d lo{-0.3, s.dim == 3 ? 0.1 : 0.0, -0.2}, hi{0.7, s.dim == 3 ? 0.6 : 0.0, 0.5};
-  const double support = 0.11;
-  bool ok = false;
-  const CellGrid grid = make_cell_grid(lo, hi, support, s.dim, s.px, s.py, ok);
-  ASSERT_TRUE(ok);
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(0, 1);
-  const size_t n = s.dim == 2 ? 2000 : 4000;
-  std::vector<Vec3d> pos(n);
-  // Denser towards -x, so that some cells stay empty (the cursor must skip them), and 5% beyond
-  // the non-periodic edges (clamped into the edge cells: the reach test must not skip them).
-  auto coord = [&](double a, double b, bool periodic, double v) { return a + (b - a) * (periodic ? v : 1.1 * v - 0.05); };
-  for (auto& x : pos)
-    x = {coord(lo.x, hi.x, s.px, u(rng) * u(rng)), s.dim == 3 ? coord(lo.y, hi.y, s.py, u(rng)) : 0.0,
-         coord(lo.z, hi.z, false, u(rng))};
-  CellList cells;
-  cells.build(grid, pos.data(), nullptr, n);
-  const int nc = grid.cell_count();
-  std::vector<uint32_t> start(size_t(nc) + 2);
-  for (int c = 0; c <= nc; ++c) start[c] = cells.begin(c);
-  start[nc + 1] = uint32_t(n);
-  std::vector<float4> rel(n);
-  for (size_t k = 0; k < n; ++k) rel[k] = cell_position(grid, pos[cells.order()[k]], uint8_t(k % 3));
-  const float support2 = float(support * support);
-  expect_queued_walk_matches<1>(grid, start, rel, cells.active_count(), support2);
-  expect_queued_walk_matches<3>(grid, start, rel, cells.active_count(), support2);
-  expect_queued_walk_matches<8>(grid, start, rel, cells.active_count(), support2);
 }
 
 // Integration in cell-relative float (DESIGN.md section 5): 10^5 steps of a particle re-binned

@@ -81,8 +81,21 @@ __device__ __forceinline__ void reduce_max3(uint32_t a, uint32_t b, uint32_t c, 
 // A non-negative float as orderable bits; NaN counts as 0 (the CPU's fmax ignores NaN too).
 __device__ __forceinline__ uint32_t max_bits(float v) { return v > 0.f ? __float_as_uint(v) : 0u; }
 
+// Blocks a multiprocessor must fit (so registers <= 65536 / (blocks x kBlock)). 8 (64 registers,
+// 2 bytes of spills) for the 3D DBC variant: measured on the H100 at 5.3 M particles, the pass
+// 33.79 -> 31.16 ms (docs/PERFORMANCE.md v6). The others keep the compiler's choice: unmeasured
+// (the mDBC variants would spill 40 bytes at 64 registers).
 template <class O>
-__global__ void __launch_bounds__(kBlock) interaction_kernel(InteractionArgs a) {
+struct InteractionMinBlocks {
+  static constexpr int value = 1;
+};
+template <KernelType K, ViscoTreatment V, DensityDiffusion D>
+struct InteractionMinBlocks<FixedVariant<3, K, V, D, BoundModel::DBC>> {
+  static constexpr int value = 8;
+};
+
+template <class O>
+__global__ void __launch_bounds__(kBlock, InteractionMinBlocks<O>::value) interaction_kernel(InteractionArgs a) {
   const PhysicsParams& p = a.p;
   const DeviceParticles& d = a.d;
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;

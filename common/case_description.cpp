@@ -122,6 +122,7 @@ void for_each_parameter(P& p, Fn&& fn) {
   fn("ShiftCoef", p.shift_coef);
   fn("ShiftTFS", p.shift_tfs);
   fn("ShiftCorrection", p.shift_correction);
+  fn("TensileControl", p.tensile_control);
   fn("CoefDtMin", p.coef_dt_min);
   fn("DtIni", p.dt_ini);
   fn("DtMin", p.dt_min);

@@ -63,6 +63,7 @@ struct Parameters {
   double shift_coef = -2;
   double shift_tfs = 0;
   int shift_correction = 0;     // not DualSPHysics's: 1 corrects the density for the shift
+  int tensile_control = 0;      // not DualSPHysics's: 1 uses (p_j - p_i) where p_i < 0 (Sun et al. 2017)
   double coef_dt_min = 0.05;
   double dt_ini = 0;            // resolved by gencase: h/c0 when 0 in the case
   double dt_min = 0;            // resolved by gencase: coef_dt_min*h/c0 when 0

@@ -55,7 +55,7 @@ void parse_parameters(const XmlDocument& doc, pugi::xml_node pn, GenCase& gc) {
       {"DensityDT", setter(p.density_dt)},        {"DensityDTvalue", setter(p.density_dt_value)},
       {"Shifting", setter(p.shifting)},           {"ShiftCoef", setter(p.shift_coef)},
       {"ShiftTFS", setter(p.shift_tfs)},          {"ShiftCorrection", setter(p.shift_correction)},
-      {"CoefDtMin", setter(p.coef_dt_min)},
+      {"TensileControl", setter(p.tensile_control)}, {"CoefDtMin", setter(p.coef_dt_min)},
       {"DtIni", setter(p.dt_ini)},                {"DtMin", setter(p.dt_min)},
       {"DtFixed", setter(p.dt_fixed)},            {"DtAllParticles", setter(p.dt_all_particles)},
       {"TimeMax", setter(p.time_max)},            {"TimeOut", setter(p.time_out)},
@@ -127,6 +127,7 @@ void parse_parameters(const XmlDocument& doc, pugi::xml_node pn, GenCase& gc) {
   check_range(w, "DensityDT", int(p.density_dt), 0, 3);
   check_range(w, "Shifting", p.shifting, 0, 3);
   check_range(w, "ShiftCorrection", p.shift_correction, 0, 1);
+  check_range(w, "TensileControl", p.tensile_control, 0, 1);
   if (p.boundary == BoundaryMethod::MDBC && p.slip_mode != SlipMode::VelZero && p.visco_bound_factor != 1)
     gc.warnings.push_back(w + ": ViscoBoundFactor should be 1 with SlipMode 2 or 3 (DESIGN.md section 6)");
 }

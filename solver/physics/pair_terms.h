@@ -81,8 +81,14 @@ SPH_HD SPH_INLINE void fluid_pair(const PhysicsParams& p, const SelfData& si, co
   const Vec3f dv = si.vel - nj.vel;
   a.drho += si.rho * vol_j * dot(dv, gradw);
 
-  // Pressure (with the tensile correction for the cubic spline).
-  float pterm = (si.press + nj.press) * (inv_rho_j * (1.f / si.rho));  // 1/rho_i: loop-invariant
+  // Pressure (with the tensile correction for the cubic spline). TensileControl = 1 (the tensile
+  // instability control, TIC, of Sun et al. 2017, CMAME 315:25-49, and 2018, CPC 224:63-80):
+  // (p_j - p_i) instead of (p_j + p_i) where p_i < 0. The paper's rule keeps (p_j + p_i) where
+  // p_i >= 0 or i is in the free-surface region; this solver detects no free-surface region, so
+  // the switch is p_i < 0 alone (the pressure of a free surface is ~0, see docs/FORMATS.md).
+  // Momentum is then not conserved pairwise. Off (the default): the sum, unchanged.
+  const float press_i = (p.tensile_control && si.press < 0.f) ? -si.press : si.press;  // loop-invariant
+  float pterm = (press_i + nj.press) * (inv_rho_j * (1.f / si.rho));  // 1/rho_i: loop-invariant
   if (O::kernel(p) == KernelType::CubicSpline) {
     float fab = pair_kernel_w<O>(p, r) * p.tensile_inv_wdp;
     fab *= fab;

@@ -65,6 +65,7 @@ struct PhysicsParams {
   bool periodic_x = false, periodic_y = false;
 
   ShiftingParams shifting;
+  bool tensile_control = false;  // TensileControl = 1: (p_j - p_i) where p_i < 0 (pair_terms.h)
 };
 
 // Builds PhysicsParams from a resolved case (host only).
@@ -112,6 +113,7 @@ inline PhysicsParams make_physics_params(const CaseDescription& cd, BoundModel b
   pp.shifting.tfs = float(p.shift_tfs);
   pp.shifting.max_dist = float(0.1 * c.dp);
   pp.shifting.correct_density = p.shift_correction == 1;  // 0 or 1, checked by solve
+  pp.tensile_control = p.tensile_control == 1;  // 0 or 1, checked by solve
   return pp;
 }
 

@@ -169,6 +169,9 @@ RunSummary run_simulation(const RunOptions& opt) {
   if (bmodel != BoundModel::DBC && !cd.has_normals)
     fail("mDBC needs boundary normals, and the case has none (run gencase with Boundary=2)");
   check_shifting(par, cd.constants.dim);
+  if (par.tensile_control != 0 && par.tensile_control != 1)
+    fail("TensileControl = ", par.tensile_control, ": expected 0 (the pressure term sums p_i + p_j, as ",
+         "DualSPHysics) or 1 (the tensile instability control: p_j - p_i where p_i < 0)");
   if (bmodel == BoundModel::MdbcNew && par.visco_bound_factor != 1.0)
     std::fprintf(stderr, "warning: ViscoBoundFactor = %g; the new mDBC expects 1\n", par.visco_bound_factor);
 
@@ -220,6 +223,8 @@ RunSummary run_simulation(const RunOptions& opt) {
                   par.shifting, shift_mode_name(par.shifting), std::fabs(par.shift_coef), par.shift_tfs,
                   par.shift_tfs > 0 ? "" : " (no free-surface check)", par.shift_correction,
                   par.shift_correction ? "density corrected for the shift" : "density not corrected");
+    if (par.tensile_control)
+      std::printf("solve: tensile instability control (TensileControl = 1): p_j - p_i where p_i < 0\n");
     if (l.restart) std::printf("solve: restart from %s at t = %.6g s, step %llu\n", opt.restart.c_str(), time,
                                (unsigned long long)step);
   }

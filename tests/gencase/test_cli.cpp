@@ -137,4 +137,6 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"err_shifting_out_of_range.xml", 1, {"err_shifting_out_of_range.xml:", "Shifting = 7 out of range 0..3"}},
         ErrorCase{"err_shift_correction_out_of_range.xml", 1,
                   {"err_shift_correction_out_of_range.xml:", "ShiftCorrection = 2 out of range 0..1"}},
+        ErrorCase{"err_tensile_control_out_of_range.xml", 1,
+                  {"err_tensile_control_out_of_range.xml:", "TensileControl = 3 out of range 0..1"}},
         ErrorCase{"err_bad_normals.xml", 2, {"no valid normal", "mkbound 0"}}));

@@ -128,4 +128,25 @@ inline BuiltCase with_box_mdbc_normals(BuiltCase bc, double length, SlipMode sli
 // The still-water tank (0.5 m long) with mDBC walls.
 inline BuiltCase still_water_mdbc_case(SlipMode slip) { return with_box_mdbc_normals(still_water_case(), 0.5, slip); }
 
+// The Poiseuille channel of the mDBC checks (new mDBC no-slip, periodic, laminar, body force)
+// with its fluid started at 0.998 rho0, a uniform negative pressure (B (0.998^7 - 1)), and
+// moved off the lattice by up to 0.1 dp (a fixed hash of the index): where the sum form's
+// tensile force pulls the disordered particles and the tensile instability control
+// (TensileControl = 1) gives none.
+inline BuiltCase poiseuille_under_tension_case() {
+  BuiltCase bc = build_channel(25, SlipMode::NoSlip, 1.0, 0.5);
+  const double dp = bc.cd.constants.dp;
+  auto jitter = [](uint32_t k) {  // in [-1, 1)
+    k ^= k >> 16; k *= 0x7feb352dU; k ^= k >> 15; k *= 0x846ca68bU; k ^= k >> 16;
+    return double(k) / 2147483648.0 - 1.0;
+  };
+  for (size_t i = 0; i < bc.particles.size(); ++i) {
+    if (bc.particles.type[i] != uint8_t(ParticleType::Fluid)) continue;
+    bc.particles.rho[i] = float(0.998 * bc.cd.constants.rho0);
+    bc.particles.pos[i].x += 0.1 * dp * jitter(uint32_t(2 * i));
+    bc.particles.pos[i].z += 0.1 * dp * jitter(uint32_t(2 * i + 1));
+  }
+  return bc;
+}
+
 }  // namespace sph::test

@@ -150,5 +150,34 @@ TEST(CpuVsGpu, DamBreak3DShiftingNoBound) {
   expect_same_fields_with_shifting("dam break 3D, Shifting 1, ShiftTFS 2.75", dam_break_3d_case(), 1, 2.75);
 }
 
+// TensileControl = 1 (physics/pair_terms.h: p_j - p_i where p_i < 0) on the Poiseuille channel
+// with the fluid started below rho0 (comparison_cases.h: new mDBC no-slip, laminar, the generic
+// path; confined, as TIC without a free-surface check needs: on the 2D dam break it excludes a
+// particle at the free surface within 200 steps on the CPU). The CPU first runs the case
+// without TIC too (before the skip, so that this part also runs on machines without a GPU):
+// the positions must differ by at least 100 times the comparison's 1e-4 dp, so that a backend
+// that ignored the flag would fail (1.9e-2 dp on this CPU).
+void expect_same_fields_with_tensile_control(const char* name, BuiltCase bc) {
+  const BuiltCase plain = bc;
+  bc.cd.parameters.tensile_control = 1;
+  {
+    auto a = make_cpu_backend(), b = make_cpu_backend();
+    const SteppedRun with = run_steps(*a, bc.cd, bc.particles, kSteps);
+    const SteppedRun without = run_steps(*b, plain.cd, plain.particles, kSteps);
+    const FieldDiff d = compare_fields(with.particles, without.particles, bc.particles);
+    std::printf("%s: with against without TensileControl (CPU): max |dx| = %.3g dp, max |dv| = %.3g c0, "
+                "excluded %zu / %zu\n",
+                name, d.pos / bc.cd.constants.dp, d.vel / bc.cd.constants.c0, with.excluded.size(),
+                without.excluded.size());
+    ASSERT_TRUE(d.same_ids);
+    EXPECT_GT(d.pos, 100 * 1e-4 * bc.cd.constants.dp);
+  }
+  expect_same_fields(name, bc);
+}
+TEST(CpuVsGpu, PoiseuilleNewMdbcNoSlipTensileControl) {
+  expect_same_fields_with_tensile_control("Poiseuille, new mDBC no-slip, fluid at 0.998 rho0, TensileControl 1",
+                                          poiseuille_under_tension_case());
+}
+
 }  // namespace
 }  // namespace sph::test

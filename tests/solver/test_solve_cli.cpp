@@ -126,5 +126,32 @@ TEST(SolveCli, ShiftingIsValidated) {
   }
 }
 
+// TensileControl takes 0 or 1: other values exit 1 naming the key, the value and what is
+// expected, before any snapshot; 1 runs and says so.
+TEST(SolveCli, TensileControlIsValidated) {
+  const std::string dir = scratch_dir("cli_tensile");
+  const std::string err = dir + "/err.txt";
+  for (int bad : {2, -1}) {
+    BuiltCase c = tiny();
+    c.cd.parameters.tensile_control = bad;
+    const std::string name = "bad" + std::to_string(bad + 1);
+    const std::string casep = write_case(c, dir + "/" + name, "tiny");
+    EXPECT_EQ(run(casep + " " + dir + "/out_" + name + " --device cpu --tmax 0.01 --quiet", err), 1) << name;
+    const std::string message = "TensileControl = " + std::to_string(bad) + ": expected 0 (the pressure term sums";
+    EXPECT_NE(slurp(err).find(message), std::string::npos) << slurp(err);
+    EXPECT_FALSE(fs::exists(dir + "/out_" + name + "/Part_0000.bin")) << name;
+  }
+  BuiltCase c = tiny();
+  c.cd.parameters.tensile_control = 1;
+  const std::string casep = write_case(c, dir + "/on", "tiny");
+  const std::string out = dir + "/out.txt";
+  const std::string cmd =
+      std::string(SPH_SOLVE_EXE) + " " + casep + " " + dir + "/out_on --device cpu --tmax 0.01 --threads 1 > " + out + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, 0) << slurp(out);
+  EXPECT_NE(slurp(out).find("tensile instability control (TensileControl = 1)"), std::string::npos) << slurp(out);
+  EXPECT_TRUE(fs::exists(dir + "/out_on/Part_0001.bin"));
+}
+
 }  // namespace
 }  // namespace sph::test

@@ -9,6 +9,7 @@
 #   make SHIFTING=3           particle shifting (0 none, 1 ignore boundaries, 2 ignore fixed, 3 full),
 #                             SHIFTTFS=1.5 its free-surface threshold (default 0: no free surface here),
 #                             SHIFTCORR=0 without the density correction (the case's ShiftCorrection = 1)
+#   make TIC=1                tensile instability control (TensileControl, Sun et al. 2017): 0 or 1
 #   make vtk                  also write VTK files of the snapshots (ParaView)
 #   make check                compare Cd with the benchmark (runs everything it needs)
 #   make clean
@@ -21,24 +22,32 @@ THREADS  ?= 1
 # global mk of the cylinder: mkbound 1 + 10 (fluidcount 9 + 1)
 CYL_MK  := 11
 
-# SHIFTING/SHIFTTFS/SHIFTCORR: gencase reads a copy of the definition with those parameters set.
+# SHIFTING/SHIFTTFS/SHIFTCORR, TIC: gencase reads a copy of the definition with those parameters set.
 SHIFTING ?=
 SHIFTTFS ?= 0
 SHIFTCORR ?= 1
+TIC ?=
+DEF_EDITS :=
 ifneq ($(SHIFTING),)
+DEF_EDITS += -e 's|key="Shifting" value="[0-9]*"|key="Shifting" value="$(SHIFTING)"|' \
+             -e 's|key="ShiftTFS" value="[0-9.]*"|key="ShiftTFS" value="$(SHIFTTFS)"|' \
+             -e 's|key="ShiftCorrection" value="[0-9]*"|key="ShiftCorrection" value="$(SHIFTCORR)"|'
+endif
+ifneq ($(TIC),)
+DEF_EDITS += -e 's|key="TensileControl" value="[0-9]*"|key="TensileControl" value="$(TIC)"|'
+endif
+ifneq ($(strip $(DEF_EDITS)),)
 DEF := $(WORK)/$(CASE)_Def.xml
 endif
 
 include ../pipeline.mk
 
-ifneq ($(SHIFTING),)
-.PHONY: shifting_def
-gencase: shifting_def
-shifting_def:
+ifneq ($(strip $(DEF_EDITS)),)
+.PHONY: edited_def
+gencase: edited_def
+edited_def:
 	mkdir -p $(WORK)
-	sed -e 's|key="Shifting" value="[0-9]*"|key="Shifting" value="$(SHIFTING)"|' \
-	    -e 's|key="ShiftTFS" value="[0-9.]*"|key="ShiftTFS" value="$(SHIFTTFS)"|' \
-	    -e 's|key="ShiftCorrection" value="[0-9]*"|key="ShiftCorrection" value="$(SHIFTCORR)"|' $(CASE)_Def.xml > $(DEF)
+	sed $(DEF_EDITS) $(CASE)_Def.xml > $(DEF)
 endif
 
 vtk: solve

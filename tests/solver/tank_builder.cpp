@@ -131,4 +131,17 @@ std::string scratch_dir(const std::string& name) {
   return d.string();
 }
 
+BackendSetup unit_test_setup(const CaseDescription& cd, BoundModel bound, StepAlgorithm algorithm, int threads) {
+  BackendSetup st;
+  st.physics = make_physics_params(cd, bound);
+  st.algorithm = algorithm;
+  st.exclusion.domain_min = cd.parameters.domain_min;
+  st.exclusion.domain_max = cd.parameters.domain_max;
+  st.exclusion.check_x = st.exclusion.check_y = false;
+  st.exclusion.rho_min = 0;
+  st.exclusion.rho_max = 1e6;
+  st.threads = threads;
+  return st;
+}
+
 }  // namespace sph::test

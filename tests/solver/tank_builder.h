@@ -8,6 +8,7 @@
 
 #include "common/case_description.h"
 #include "common/particle_file.h"
+#include "solver/backend.h"
 
 namespace sph::test {
 
@@ -39,6 +40,10 @@ struct BuiltCase {
 // `tweak` may change parameters after the defaults (Symplectic, Wendland, artificial
 // viscosity 0.01, Fourtakas DDT 0.1) are set.
 BuiltCase build_tank(const TankSpec& spec, const std::function<void(CaseDescription&)>& tweak = {});
+
+// A backend setup for unit tests that drive a backend directly: the case's physics, no
+// exclusion by position on x and y nor by density (only z's domain limits apply).
+BackendSetup unit_test_setup(const CaseDescription& cd, BoundModel bound, StepAlgorithm algorithm, int threads);
 
 // Writes DIR/NAME.xml and DIR/NAME.bin; returns DIR/NAME (the `solve` case argument).
 std::string write_case(const BuiltCase& c, const std::string& dir, const std::string& name);

@@ -62,15 +62,7 @@ TEST_P(Conservation, MomentumToRoundingAndMassExactly) {
   }
   const CaseDescription& cd = bc.cd;
   CpuBackend b;
-  BackendSetup st;
-  st.physics = make_physics_params(cd, BoundModel::DBC);
-  st.algorithm = o.algo;
-  st.exclusion.domain_min = cd.parameters.domain_min;
-  st.exclusion.domain_max = cd.parameters.domain_max;
-  st.exclusion.check_x = st.exclusion.check_y = false;
-  st.exclusion.rho_min = 0;
-  st.exclusion.rho_max = 1e6;
-  st.threads = 1;
+  BackendSetup st = unit_test_setup(cd, BoundModel::DBC, o.algo, 1);
   b.setup(st);
   b.upload(p);
   const double m = cd.constants.mass_fluid;

@@ -40,15 +40,7 @@ void make_slab(Slab& s, double dp, double depth, Vec3d gravity, ViscoTreatment v
     cd.parameters.domain_min.z = -1;
     cd.parameters.domain_max.z = 2;
   });
-  BackendSetup st;
-  st.physics = make_physics_params(s.bc.cd, BoundModel::DBC);
-  st.algorithm = StepAlgorithm::Symplectic;
-  st.exclusion.domain_min = s.bc.cd.parameters.domain_min;
-  st.exclusion.domain_max = s.bc.cd.parameters.domain_max;
-  st.exclusion.check_x = false;
-  st.exclusion.rho_min = 0;
-  st.exclusion.rho_max = 1e6;
-  st.threads = 1;
+  BackendSetup st = unit_test_setup(s.bc.cd, BoundModel::DBC, StepAlgorithm::Symplectic, 1);
   s.b.setup(st);
 }
 

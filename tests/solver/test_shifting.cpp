@@ -77,13 +77,18 @@ size_t index_at(const Cloud& c, const Vec3d& at) {
   return 0;
 }
 
-// The header's sums for particle i, every other particle within 2h, in float as a backend.
+// The header's sums for particle i, every other particle within 2h, in float as a backend; with
+// side > 0 through the minimum image on a doubly periodic (x, z) square of that side.
 template <KernelType K>
-ShiftAccum header_sums(const PhysicsParams& p, const Cloud& c, size_t i) {
+ShiftAccum header_sums(const PhysicsParams& p, const Cloud& c, size_t i, double side = 0) {
   ShiftAccum a;
   for (size_t j = 0; j < c.x.size(); ++j) {
     if (j == i) continue;
-    const Vec3d dr = c.x[i] - c.x[j];
+    Vec3d dr = c.x[i] - c.x[j];
+    if (side > 0) {
+      dr.x -= side * std::round(dr.x / side);
+      dr.z -= side * std::round(dr.z / side);
+    }
     const double r2 = norm2(dr);
     if (r2 >= 4.0 * double(p.h) * double(p.h)) continue;
     ShiftNeighbour nj;
@@ -358,21 +363,7 @@ TEST(Shifting, DensityCorrectionFollowsALinearField) {
 
 // Sums of particle i with the minimum image on a doubly periodic square of side `side`.
 ShiftAccum periodic_sums(const PhysicsParams& p, const Cloud& c, size_t i, double side) {
-  ShiftAccum a;
-  for (size_t j = 0; j < c.x.size(); ++j) {
-    if (j == i) continue;
-    Vec3d dr = c.x[i] - c.x[j];
-    dr.x -= side * std::round(dr.x / side);
-    dr.z -= side * std::round(dr.z / side);
-    const double r2 = norm2(dr);
-    if (r2 >= 4.0 * double(p.h) * double(p.h)) continue;
-    ShiftNeighbour nj;
-    nj.mass = c.mass[j];
-    nj.rho = c.rho[j];
-    nj.type = c.type[j];
-    shift_pair<KernelOnlyVariant<KernelType::Wendland>>(p, c.rho[i], nj, Vec3f(dr), float(r2), a);
-  }
-  return a;
+  return header_sums<KernelType::Wendland>(p, c, i, side);
 }
 
 // (g) Why the correction has the 2 rho_i dr_s . grad C term. The continuity equation is the
@@ -465,15 +456,7 @@ void expect_cpu_pass_matches_brute_force(int correction) {
     p0.vel[i] = {speed(rng), 0.f, speed(rng)};
     p0.rho[i] = dens(rng);
   }
-  BackendSetup st;
-  st.physics = make_physics_params(bc.cd, BoundModel::DBC);
-  st.algorithm = StepAlgorithm::Symplectic;
-  st.exclusion.domain_min = bc.cd.parameters.domain_min;
-  st.exclusion.domain_max = bc.cd.parameters.domain_max;
-  st.exclusion.check_x = false;
-  st.exclusion.rho_min = 0;
-  st.exclusion.rho_max = 1e6;
-  st.threads = 2;
+  BackendSetup st = unit_test_setup(bc.cd, BoundModel::DBC, StepAlgorithm::Symplectic, 2);
   ASSERT_EQ(st.physics.shifting.mode, ShiftMode::Full);
   ASSERT_EQ(st.physics.shifting.correct_density, correction == 1);
   CpuBackend b;

@@ -170,16 +170,8 @@ TEST(TensileControl, CpuBackendOnAPerturbedSlab) {
       cd.parameters.domain_min.z = -1;
       cd.parameters.domain_max.z = 2;
     });
-    BackendSetup st;
-    st.physics = make_physics_params(bc.cd, BoundModel::DBC);
+    BackendSetup st = unit_test_setup(bc.cd, BoundModel::DBC, StepAlgorithm::Symplectic, 1);
     ASSERT_EQ(st.physics.tensile_control, tic == 1);
-    st.algorithm = StepAlgorithm::Symplectic;
-    st.exclusion.domain_min = bc.cd.parameters.domain_min;
-    st.exclusion.domain_max = bc.cd.parameters.domain_max;
-    st.exclusion.check_x = false;
-    st.exclusion.rho_min = 0;
-    st.exclusion.rho_max = 1e6;
-    st.threads = 1;
     CpuBackend b;
     b.setup(st);
     ParticleArrays& p = bc.particles;

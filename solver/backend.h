@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "common/case_description.h"
+#include "common/error.h"
 #include "common/particle_file.h"
 #include "solver/physics/boundmode.h"
 #include "solver/physics/integrate.h"
@@ -56,6 +57,13 @@ struct BackendSetup {
   std::vector<int> motion_of_mk;
   int threads = 0;  // cpu: OpenMP threads (0: default)
 };
+
+// What every backend refuses in setup() (solve checks the case first, with the XML key's name;
+// this guards direct users of a backend).
+inline void check_backend_setup(const BackendSetup& s) {
+  if (s.physics.shifting.mode != ShiftMode::None && s.algorithm != StepAlgorithm::Symplectic)
+    fail("particle shifting is applied in the Symplectic corrector: it needs StepAlgorithm = 2 (Symplectic)");
+}
 
 struct InteractionResult {
   StepReductions reductions;

@@ -44,8 +44,7 @@ void CpuBackend::setup(const BackendSetup& s) {
   if (!ok)
     fail("a periodic axis of the simulation domain must be at least 3 kernel supports (6h = ", 6.0 * p.h,
          " m) long");
-  if (p.shifting.mode != ShiftMode::None && s.algorithm != StepAlgorithm::Symplectic)
-    fail("particle shifting is applied in the Symplectic corrector: it needs StepAlgorithm = 2 (Symplectic)");
+  check_backend_setup(s);
   variant_ = select_variant(p);
 }
 

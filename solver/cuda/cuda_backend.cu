@@ -101,8 +101,7 @@ void CudaBackend::setup(const BackendSetup& s) {
   const uint64_t nc = uint64_t(grid_.nc[0]) * grid_.nc[1] * grid_.nc[2];
   if (nc >= (uint64_t(1) << kCellIndexBits))
     fail("the simulation domain has ", nc, " cells of 2h; the GPU backend takes at most 2^", kCellIndexBits, " - 1");
-  if (p.shifting.mode != ShiftMode::None && s.algorithm != StepAlgorithm::Symplectic)
-    fail("particle shifting is applied in the Symplectic corrector: it needs StepAlgorithm = 2 (Symplectic)");
+  check_backend_setup(s);
   variant_ = select_variant(p);
   cell_bits_ = 1;
   while ((uint64_t(1) << cell_bits_) <= nc) ++cell_bits_;  // keys 0..nc (nc: flagged)

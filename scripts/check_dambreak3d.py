@@ -16,10 +16,18 @@ From the gauges' press.csv (points P1-P4, in that order) and level.csv (lines H1
     samples of it are not the measured peak. A dry sample counts as 0 (gauge): a dry sensor reads
     the atmosphere, so a window over the wetting moment averages what the sensor saw, not only its
     first wet samples (leaving the dry ones out halved the window at the front). Tolerance 40 %
-    (the remark: impact peaks scatter by 20-40 % between repetitions). The single-sample maximum is printed beside it;
-  * a sensor less than one dp below the box's top edge (P4, 0.02 m below it, for dp > 0.02 m)
-    sits on the edge at this resolution, where the flow separates: its rows are printed as
-    information (the box's top row is the node at or below 0.161 m and its interface dp/2 above);
+    (the remark: impact peaks scatter by 20-40 % between repetitions). The single-sample maximum is printed beside it.
+    The peaks are judged only where the probe resolves its sensor, 2h <= 0.04 m (the spacing of
+    P1-P4; dp <= 0.0154 m at h = 1.3 dp): a coarser probe's kernel reaches the next sensors (at
+    dp = 0.05, 2h = 0.13 m spans most of the 0.161 m face, and P1 and P2 read 19.6 and 19.4 kPa, one
+    value), so its "peak" is a face average of an impact resolved by two or three particle rows,
+    printed as information;
+  * a sensor less than one dp below the box's discretised top edge sits on the edge at this
+    resolution, where the flow separates: its rows are printed as information. The edge is read
+    from the particles (the box's top row, mk 11, plus dp/2, above the floor's interface): the
+    Makefile draws the box so that its top row is the lattice node nearest 0.161 m, which keeps
+    P4 (0.141 m) judged at dp 0.0125 (0.0215 m below the edge) and 0.01 (0.019 m), information at
+    0.025 and 0.05 (0.009 m);
   * P1 impulse from the arrival to 0.48 s (information): the validation summary's trace (a rise to
     11.2 kPa at 0.415 s, a fall to the 7-9 kPa plateau by 0.43 s, the plateau to 0.48 s) holds
     about 0.67 kPa s (0.60-0.75 with the plateau's range); unlike a peak, the impulse does not
@@ -58,6 +66,8 @@ REF_P = [  # sensor, arrival (s), first peak (Pa), time of peak (s), height (m)
 REF_H1 = [(0.40, 0.459), (0.48, 0.434)]
 U_FRONT = (1.992 - 0.8245) / 0.393  # measured mean front speed from the gate to the box face (m/s)
 BOX_HEIGHT = 0.161
+SENSOR_SPACING = 0.04  # between P1, P2, P3 and P4 (m)
+BOX_MK = 11  # the box's global mk (mkbound 1 + 1 + fluidcount 9; DamBreak3D_Def.xml)
 
 
 def running_mean(t, p, width):
@@ -100,17 +110,27 @@ def main():
         ok &= passed
         rows.append((q, ref, res, err, tol, passed))
 
+    parts = sorted(glob.glob(os.path.join(a.rundir, "Part_*.bin")), key=lambda q: int(q.rsplit("_", 1)[1][:-4]))
+    _, f0 = sphpart.read(parts[0])
+    floor = float(f0["pos"][f0["type"] == 2, 2].min()) - 0.5 * dp
+    box = f0["mk"] == BOX_MK
+    if not box.any():
+        sys.exit(f"check_dambreak3d: {parts[0]}: no particle of the box (mk {BOX_MK})")
+    box_top = float(f0["pos"][box, 2].max()) + 0.5 * dp - floor
+    peaks_resolved = 2 * h <= SENSOR_SPACING + 1e-12
+
     for i, (name, t_arr, p_peak, t_peak, z_s) in enumerate(REF_P[:npts]):
-        judged = BOX_HEIGHT - z_s >= dp - 1e-9
+        judged = box_top - z_s >= dp - 1e-9
         if not judged:
-            name = f"{name} (info: {BOX_HEIGHT - z_s:.2f} m below the edge < dp)"
+            name = f"{name} (info: {1e3 * (box_top - z_s):.1f} mm below the edge < dp)"
 
         p = pr[:, 1 + i]
         wet = pr[:, 1 + npts + i] > 0.5
         hit = np.where(wet & (p > 0.1 * p_peak))[0]
         if hit.size == 0:
             add(f"{name} arrival", f"{t_arr:.3f} s", "never", "", f"{arr_tol:.3f} s", False, judged=judged)
-            add(f"{name} first peak, {1e3 * t_ac:.0f} ms mean", f"{p_peak / 1e3:.1f} kPa", "-", "", f"{100 * a.peak_tol:.0f}%", False, judged=judged)
+            add(f"{name} first peak, {1e3 * t_ac:.0f} ms mean", f"{p_peak / 1e3:.1f} kPa", "-", "", f"{100 * a.peak_tol:.0f}%", False,
+                judged=judged and peaks_resolved)
             continue
         ta = t[hit[0]]
         add(f"{name} arrival (p > {0.1 * p_peak / 1e3:.2f} kPa)", f"{t_arr:.3f} s", f"{ta:.3f} s",
@@ -120,8 +140,11 @@ def main():
         k = np.nanargmax(np.where(win & np.isfinite(pm), pm, -np.inf))
         kr = np.nanargmax(np.where(win, p, -np.inf))
         err = (pm[k] - p_peak) / p_peak
-        add(f"{name} first peak, {1e3 * t_ac:.0f} ms mean (at {t[k]:.3f} s; meas. {t_peak:.3f})", f"{p_peak / 1e3:.1f} kPa",
-            f"{pm[k] / 1e3:.2f} kPa", f"{100 * err:+.0f}%", f"{100 * a.peak_tol:.0f}%", abs(err) <= a.peak_tol, judged=judged)
+        peak_name = f"{name} first peak, {1e3 * t_ac:.0f} ms mean (at {t[k]:.3f} s; meas. {t_peak:.3f})"
+        if not peaks_resolved:
+            peak_name += f" (info: 2h = {2 * h:.3f} m > {SENSOR_SPACING} m between sensors)"
+        add(peak_name, f"{p_peak / 1e3:.1f} kPa", f"{pm[k] / 1e3:.2f} kPa", f"{100 * err:+.0f}%", f"{100 * a.peak_tol:.0f}%",
+            abs(err) <= a.peak_tol, judged=judged and peaks_resolved)
         rows.append((f"{name} single-sample max (info, at {t[kr]:.3f} s)", f"{p_peak / 1e3:.1f} kPa", f"{p[kr] / 1e3:.2f} kPa",
                      f"{100 * (p[kr] - p_peak) / p_peak:+.0f}%", "", True))
         if name == "P1":
@@ -137,9 +160,6 @@ def main():
 
     lh, lv = checklib.read_csv(os.path.join(a.gaugedir, "level.csv"))
     tl = lv[:, 0]
-    parts = sorted(glob.glob(os.path.join(a.rundir, "Part_*.bin")), key=lambda q: int(q.rsplit("_", 1)[1][:-4]))
-    _, f0 = sphpart.read(parts[0])
-    floor = float(f0["pos"][f0["type"] == 2, 2].min()) - 0.5 * dp
     lv[:, 1:] -= floor
     names = ["H1", "H2", "H3", "H4"]
     for tr, href in REF_H1:

@@ -28,8 +28,23 @@ POINTS := --point $(PX),0.471,$(call PZ,0.021) --point $(PX),0.471,$(call PZ,0.0
 # Water-height gauges H1 (reservoir), H2, H3, H4 (y = 0.5), from the floor to the top of the walls.
 LEVELS := --level 2.638,0.5,0,0.6 --level 1.488,0.5,0,0.6 --level 0.992,0.5,0,0.6 --level 0.496,0.5,0,0.6
 
+# The box's drawn height (0.161 m) is rarely a lattice node (the lattice passes through z = 0): as
+# drawn, its top row would be the node at or below 0.161, e.g. 0.150 at dp = 0.0125, which puts P4
+# (0.141 m) 0.7 dp below the discretised edge instead of 0.02 m. gencase reads a copy of the
+# definition with the box drawn dp/2 taller, so that its top row is the node nearest 0.161 (0.1625
+# at dp = 0.0125, 0.160 at 0.01, 0.150 at 0.025 and 0.05).
+BOX_Z := $(shell awk "BEGIN{printf \"%.9g\", 0.161 + 0.5 * $(DP)}")
+DEF := $(WORK)/$(CASE)_Def.xml
+
 GENCASE_FLAGS := --no-vtk
 include ../pipeline.mk
+
+.PHONY: edited_def
+gencase: edited_def
+edited_def:
+	mkdir -p $(WORK)
+	sed 's|<size x="0.161" y="0.403" z="0.161" />|<size x="0.161" y="0.403" z="$(BOX_Z)" />|' $(CASE)_Def.xml > $(DEF)
+	grep -q 'z="$(BOX_Z)"' $(DEF) || { echo "06: the box's <size> line of $(CASE)_Def.xml was not found"; exit 1; }
 
 vtk: solve
 	$(BIN)/partvtk $(RUNDIR) --out $(WORK)/vtk --quiet

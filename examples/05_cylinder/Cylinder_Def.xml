@@ -116,7 +116,7 @@
       <parameter key="ShiftCoef" value="-2" comment="A = |ShiftCoef| in D = A h |u| dt" />
       <parameter key="ShiftTFS" value="0" comment="free-surface threshold on div r (0: no check; make SHIFTTFS=...)" />
       <parameter key="ShiftCorrection" value="1" comment="1: the density is corrected for the shift (without it the closed channel's mean density climbs; make SHIFTCORR=0)" />
-      <parameter key="TensileControl" value="0" comment="1: tensile instability control, p_j - p_i where p_i &lt; 0 (Sun et al. 2017; make TIC=1)" />
+      <parameter key="TensileControl" value="1" comment="1: tensile instability control, p_j - p_i where p_i &lt; 0 (Sun et al. 2017; make TIC=0 to turn it off): without it a tensile gap opens at the cylinder's shoulders at D/dp 39.3 (Cd -8.4 %; examples/05 README)" />
       <parameter key="CoefDtMin" value="0.05" />
       <parameter key="DtIni" value="0" units_comment="seconds" />
       <parameter key="DtMin" value="0" units_comment="seconds" />

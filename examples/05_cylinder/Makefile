@@ -9,7 +9,7 @@
 #   make SHIFTING=3           particle shifting (0 none, 1 ignore boundaries, 2 ignore fixed, 3 full),
 #                             SHIFTTFS=1.5 its free-surface threshold (default 0: no free surface here),
 #                             SHIFTCORR=0 without the density correction (the case's ShiftCorrection = 1)
-#   make TIC=1                tensile instability control (TensileControl, Sun et al. 2017): 0 or 1
+#   make TIC=0                tensile instability control off (TensileControl, Sun et al. 2017; the case has 1)
 #   make vtk                  also write VTK files of the snapshots (ParaView)
 #   make check                compare Cd with the benchmark (runs everything it needs)
 #   make clean

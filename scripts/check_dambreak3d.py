@@ -26,7 +26,7 @@ From the gauges' press.csv (points P1-P4, in that order) and level.csv (lines H1
     resolution, where the flow separates: its rows are printed as information. The edge is read
     from the particles (the box's top row, mk 11, plus dp/2, above the floor's interface): the
     Makefile draws the box so that its top row is the lattice node nearest 0.161 m, which keeps
-    P4 (0.141 m) judged at dp 0.015 (0.024 m below the edge) and 0.0125 (0.0215 m), information at
+    P4 (0.141 m) judged at dp 0.0125 (0.0215 m below the edge) and 0.01 (0.019 m), information at
     0.025 and 0.05 (0.009 m);
   * P1 impulse from the arrival to 0.48 s (information): the validation summary's trace (a rise to
     11.2 kPa at 0.415 s, a fall to the 7-9 kPa plateau by 0.43 s, the plateau to 0.48 s) holds

@@ -16,6 +16,7 @@ import sys
 import tarfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
 README_BEGIN = "<!-- validation-begin (written by scripts/validate_report.py) -->"
 README_END = "<!-- validation-end -->"
 METHOD_NAMES = {"dbc": "DBC", "mdbc": "mDBC SlipMode 1", "mdbc-noslip": "new mDBC no-slip",
@@ -89,6 +90,18 @@ def _extract(tarball):
     return dest
 
 
+def cfg_dps(case, mode):
+    """The spacings examples/CASE/validate.cfg lists now for MODE (QUICK or FULL); [] if none."""
+    path = os.path.join(ROOT, "examples", case, "validate.cfg")
+    if not os.path.isfile(path):
+        return []
+    with open(path) as f:
+        for line in f:
+            if line.startswith(f"{mode}_DPS="):
+                return line.split("=", 1)[1].strip().strip('"').split()
+    return []
+
+
 def load_sets(sources):
     """{setid: dict(info=merged set.json, runs=[summary with 'dir'])} from folders and tarballs."""
     sets = {}
@@ -129,6 +142,20 @@ def load_sets(sources):
                     s["dir"] = dp
                     entry["runs"][(s["case"], s["method"], s["dp"])] = s
     for e in sets.values():
+        # A spacing is kept when the case's validate.cfg lists it now or it is among the newest call's
+        # runs of that case and method; older runs at spacings dropped from the set since are
+        # superseded (e.g. 06's dp 0.025).
+        mode = e["info"]["setid"].split("-")[0].upper()
+        for case, method in {k[:2] for k in e["runs"]}:
+            listed = [float(d) for d in cfg_dps(case, mode)]
+            keys = [k for k in e["runs"] if k[:2] == (case, method)]
+            starts = sorted(e["runs"][k].get("started", "") for k in keys)
+            calls = sorted(c["started"] for c in e["info"]["calls"] if c["started"] <= starts[-1])
+            newest_call = calls[-1] if calls else ""
+            for key in keys:
+                if listed and not any(abs(float(key[2]) - v) <= 1e-9 * v for v in listed) \
+                        and e["runs"][key].get("started", "") < newest_call:
+                    del e["runs"][key]
         # a run that one call had no time for and another call made is not "not run"
         e["info"]["not_run"] = [n for n in e["info"]["not_run"]
                                 if (n["case"], n["method"], n["dp"]) not in e["runs"]]

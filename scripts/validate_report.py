@@ -90,16 +90,27 @@ def _extract(tarball):
     return dest
 
 
+CFG_KEYS = ("QUICK_DPS", "QUICK_VARS", "FULL_DPS", "FULL_VARS", "METHODS", "METRIC", "PLOT")
+
+
+def read_cfg(path):
+    """Sources the shell file in bash and returns its CFG_KEYS as strings."""
+    script = '. "$1" || exit 3; for v in ' + " ".join(CFG_KEYS) + '; do printf "%s=%s\\0" "$v" "${!v}"; done'
+    out = subprocess.run(["bash", "-c", script, "validate.cfg", path], capture_output=True, text=True)
+    if out.returncode != 0:
+        raise RuntimeError(f"{path}: sourcing failed: {out.stderr.strip()}")
+    cfg = {}
+    for item in out.stdout.split("\0"):
+        if "=" in item:
+            k, v = item.split("=", 1)
+            cfg[k] = v.strip()
+    return cfg
+
+
 def cfg_dps(case, mode):
     """The spacings examples/CASE/validate.cfg lists now for MODE (QUICK or FULL); [] if none."""
     path = os.path.join(ROOT, "examples", case, "validate.cfg")
-    if not os.path.isfile(path):
-        return []
-    with open(path) as f:
-        for line in f:
-            if line.startswith(f"{mode}_DPS="):
-                return line.split("=", 1)[1].strip().strip('"').split()
-    return []
+    return read_cfg(path).get(f"{mode}_DPS", "").split() if os.path.isfile(path) else []
 
 
 def load_sets(sources):
@@ -149,9 +160,8 @@ def load_sets(sources):
         for case, method in {k[:2] for k in e["runs"]}:
             listed = [float(d) for d in cfg_dps(case, mode)]
             keys = [k for k in e["runs"] if k[:2] == (case, method)]
-            starts = sorted(e["runs"][k].get("started", "") for k in keys)
-            calls = sorted(c["started"] for c in e["info"]["calls"] if c["started"] <= starts[-1])
-            newest_call = calls[-1] if calls else ""
+            last_start = max(e["runs"][k].get("started", "") for k in keys)
+            newest_call = max((c["started"] for c in e["info"]["calls"] if c["started"] <= last_start), default="")
             for key in keys:
                 if listed and not any(abs(float(key[2]) - v) <= 1e-9 * v for v in listed) \
                         and e["runs"][key].get("started", "") < newest_call:

@@ -59,6 +59,24 @@ Vec3d wrapped_position(const CellGrid& g, const float4& p) {
   return g.wrapped(absolute_position(g, p));
 }
 
+// The boundary particles' indices ordered by the cell of their ghost node x_b + 2 n_b (those
+// without a normal last), so that the threads of a warp walk the same cells: the correction's
+// loads are then shared by the warp instead of issued lane by lane.
+std::vector<uint32_t> boundary_list_by_ghost_cell(const CellGrid& g, const ParticleArrays& p) {
+  std::vector<std::pair<uint32_t, uint32_t>> keyed;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.type[i] == uint8_t(ParticleType::Fluid)) continue;
+    const Vec3f n = p.normal[i];
+    const bool ghost = !(n.x == 0.f && n.y == 0.f && n.z == 0.f);
+    const uint32_t cell = ghost ? uint32_t(g.cell_of(g.wrapped(p.pos[i] + Vec3d(n) * 2.0))) : uint32_t(g.cell_count());
+    keyed.emplace_back(cell, uint32_t(i));
+  }
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<uint32_t> list(keyed.size());
+  for (size_t k = 0; k < keyed.size(); ++k) list[k] = keyed[k].second;
+  return list;
+}
+
 }  // namespace
 
 CudaBackend::CudaBackend() {
@@ -169,8 +187,12 @@ void CudaBackend::upload(const ParticleArrays& p) {
     if (normal_.empty())
       fail("mDBC (Boundary=2) needs boundary normals, and the particles have none (run gencase with Boundary=2)");
     upload_vector(boundmode_, p.boundmode.size() == n ? p.boundmode : std::vector<uint8_t>(n, kBoundModeDbc));
+    upload_vector(bound_list_, boundary_list_by_ghost_cell(grid_, p));
+    bound_count_ = uint32_t(bound_list_.bytes() / sizeof(uint32_t));
   } else {
     boundmode_.release();
+    bound_list_.release();
+    bound_count_ = 0;
   }
   if (bound == BoundModel::MdbcNew) upload_vector(vel_visc_, p.vel);  // Vec3f = float3
   else vel_visc_.release();
@@ -272,6 +294,7 @@ void CudaBackend::sort_and_permute(int end_bit, bool with_cell_starts) {
   permute_via_scratch(boundmode_, 1);
   permute_via_scratch(vel_visc_, 12);
   // acedrho and tau are recomputed by the next interaction before anything reads them.
+  launch_renumber(bound_list_.as<uint32_t>(), bound_count_, order_.as<uint32_t>(), n_, sort_.as<uint32_t>(), stream_);
 }
 
 void CudaBackend::permute_via_scratch(DeviceBlock& a, size_t elem) {
@@ -314,7 +337,8 @@ void CudaBackend::boundary_correction(Stage stage, const MotionStep* motions, in
   a.cell_has_fluid = cell_has_fluid_.as<uint8_t>();
   cuda_check(cudaMemsetAsync(mdbc_counts_.as<void>(), 0, kBoundModeCount * sizeof(uint32_t), stream_),
              "cudaMemsetAsync");
-  launch_mdbc(a, m, motion_of_mk_.as<int>(), mk_count_, mdbc_counts_.as<uint32_t>(), stream_);
+  launch_mdbc(a, m, motion_of_mk_.as<int>(), mk_count_, bound_list_.as<uint32_t>(), bound_count_,
+              mdbc_counts_.as<uint32_t>(), stream_);
   time_end();
 }
 
@@ -477,7 +501,7 @@ size_t CudaBackend::device_bytes() const {
   size_t b = 0;
   for (const DeviceBlock* d : {&id_, &mk_, &type_, &excl_, &pos_, &velrho_, &pos_pre_, &velrho_pre_, &acedrho_,
                                &normal_, &tau_, &sort_, &order_, &sort_temp_, &cell_start_, &cell_has_fluid_, &motion_of_mk_, &scalars_,
-                               &boundmode_, &vel_visc_, &mdbc_counts_})
+                               &boundmode_, &vel_visc_, &mdbc_counts_, &bound_list_})
     b += d->bytes();
   return b;
 }

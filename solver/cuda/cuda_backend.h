@@ -84,6 +84,10 @@ class CudaBackend final : public Backend {
   // two blocks swap; a smaller one is gathered and copied back. order_: the sorted order.
   DeviceBlock sort_, order_, sort_temp_;
   DeviceBlock cell_start_, cell_has_fluid_, motion_of_mk_, scalars_, mdbc_counts_;
+  // mDBC: the current indices of the boundary particles, in the order of their ghost nodes'
+  // cells at upload (renumbered after every sort); the correction runs one thread each.
+  DeviceBlock bound_list_;
+  uint32_t bound_count_ = 0;
   DeviceScalars* host_scalars_ = nullptr;  // pinned
   int mk_count_ = 0;
   bool corrector_stage_next_ = false;  // set by the predictor: the next interact() need not sync

@@ -81,16 +81,21 @@ __device__ __forceinline__ void reduce_max3(uint32_t a, uint32_t b, uint32_t c, 
 // A non-negative float as orderable bits; NaN counts as 0 (the CPU's fmax ignores NaN too).
 __device__ __forceinline__ uint32_t max_bits(float v) { return v > 0.f ? __float_as_uint(v) : 0u; }
 
-// Blocks a multiprocessor must fit (so registers <= 65536 / (blocks x kBlock)). 8 (64 registers,
-// 2 bytes of spills) for the 3D DBC variant: measured on the H100 at 5.3 M particles, the pass
-// 33.79 -> 31.16 ms (docs/PERFORMANCE.md v6). The others keep the compiler's choice: unmeasured
-// (the mDBC variants would spill 40 bytes at 64 registers).
+// Blocks a multiprocessor must fit (so registers <= 65536 / (blocks x kBlock)), measured on the
+// H100 at 5.3 M particles (docs/PERFORMANCE.md): 8 (64 registers) for the 3D DBC variant (2 bytes
+// of spills; the step 35.64 -> 33.03 ms, v6) and the 3D new-mDBC variants (40 bytes of spills;
+// 47.13 -> 40.90 ms, where 6 blocks, 76 registers, gave 44.07; v7). The others keep the
+// compiler's choice: unmeasured.
 template <class O>
 struct InteractionMinBlocks {
   static constexpr int value = 1;
 };
 template <KernelType K, ViscoTreatment V, DensityDiffusion D>
 struct InteractionMinBlocks<FixedVariant<3, K, V, D, BoundModel::DBC>> {
+  static constexpr int value = 8;
+};
+template <KernelType K, ViscoTreatment V, DensityDiffusion D>
+struct InteractionMinBlocks<FixedVariant<3, K, V, D, BoundModel::MdbcNew>> {
   static constexpr int value = 8;
 };
 

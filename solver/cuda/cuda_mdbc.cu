@@ -35,14 +35,17 @@ __device__ __forceinline__ bool stencil_has_fluid(const CellGrid& g, const uint8
 
 template <int D, KernelType K>
 __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionBatch motions,
-                                                      const int* motion_of_mk, int mk_count, uint32_t* counts) {
+                                                      const int* motion_of_mk, int mk_count,
+                                                      const uint32_t* bound_list, uint32_t bound_count,
+                                                      uint32_t* counts) {
   __shared__ uint32_t hist[kBoundModeCount];
   if (threadIdx.x < kBoundModeCount) hist[threadIdx.x] = 0;
   __syncthreads();
   const PhysicsParams& p = a.p;
   const DeviceParticles& d = a.d;
   const CellGrid& grid = a.grid;
-  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  const uint32_t t = blockIdx.x * blockDim.x + threadIdx.x;
+  const uint32_t i = t < bound_count ? bound_list[t] : ~0u;
   const uint8_t fluid = uint8_t(ParticleType::Fluid);
   const bool bound = i < a.cell_start[grid.cell_count()] && d.type[i] != fluid;
   const float3 n3 = bound ? d.normal[i] : make_float3(0.f, 0.f, 0.f);
@@ -94,24 +97,24 @@ __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionB
 }
 
 template <int D, KernelType K>
-void launch(const InteractionArgs& a, const MotionBatch& m, const int* motion_of_mk, int mk_count, uint32_t* counts,
-            cudaStream_t s) {
-  const unsigned blocks = (a.d.n + kBlock - 1) / kBlock;
-  mdbc_kernel<D, K><<<blocks, kBlock, 0, s>>>(a, m, motion_of_mk, mk_count, counts);
+void launch(const InteractionArgs& a, const MotionBatch& m, const int* motion_of_mk, int mk_count,
+            const uint32_t* list, uint32_t count, uint32_t* counts, cudaStream_t s) {
+  const unsigned blocks = (count + kBlock - 1) / kBlock;
+  mdbc_kernel<D, K><<<blocks, kBlock, 0, s>>>(a, m, motion_of_mk, mk_count, list, count, counts);
 }
 
 }  // namespace
 
 void launch_mdbc(const InteractionArgs& a, const MotionBatch& motions, const int* motion_of_mk, int mk_count,
-                 uint32_t* counts, cudaStream_t s) {
-  if (a.d.n == 0) return;
+                 const uint32_t* bound_list, uint32_t bound_count, uint32_t* counts, cudaStream_t s) {
+  if (bound_count == 0) return;
   const bool wendland = a.p.kernel == KernelType::Wendland;
   if (a.p.dim == 2) {
-    if (wendland) launch<2, KernelType::Wendland>(a, motions, motion_of_mk, mk_count, counts, s);
-    else launch<2, KernelType::CubicSpline>(a, motions, motion_of_mk, mk_count, counts, s);
+    if (wendland) launch<2, KernelType::Wendland>(a, motions, motion_of_mk, mk_count, bound_list, bound_count, counts, s);
+    else launch<2, KernelType::CubicSpline>(a, motions, motion_of_mk, mk_count, bound_list, bound_count, counts, s);
   } else {
-    if (wendland) launch<3, KernelType::Wendland>(a, motions, motion_of_mk, mk_count, counts, s);
-    else launch<3, KernelType::CubicSpline>(a, motions, motion_of_mk, mk_count, counts, s);
+    if (wendland) launch<3, KernelType::Wendland>(a, motions, motion_of_mk, mk_count, bound_list, bound_count, counts, s);
+    else launch<3, KernelType::CubicSpline>(a, motions, motion_of_mk, mk_count, bound_list, bound_count, counts, s);
   }
 }
 

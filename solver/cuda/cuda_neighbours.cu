@@ -78,7 +78,24 @@ void gather_as(const void* src, void* dst, const uint32_t* order, uint32_t n, cu
   gather_kernel<W><<<blocks_for(n), kBlock, 0, s>>>(static_cast<const W*>(src), static_cast<W*>(dst), order, n);
 }
 
+__global__ void invert_kernel(const uint32_t* __restrict__ order, uint32_t n, uint32_t* __restrict__ inverse) {
+  const uint32_t k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k < n) inverse[order[k]] = k;
+}
+
+__global__ void renumber_kernel(uint32_t* __restrict__ list, uint32_t n, const uint32_t* __restrict__ inverse) {
+  const uint32_t t = blockIdx.x * blockDim.x + threadIdx.x;
+  if (t < n) list[t] = inverse[list[t]];
+}
+
 }  // namespace
+
+void launch_renumber(uint32_t* list, uint32_t count, const uint32_t* order, uint32_t n, uint32_t* inverse,
+                     cudaStream_t s) {
+  if (!count || !n) return;
+  invert_kernel<<<blocks_for(n), kBlock, 0, s>>>(order, n, inverse);
+  renumber_kernel<<<blocks_for(count), kBlock, 0, s>>>(list, count, inverse);
+}
 
 void launch_iota(uint32_t* a, uint32_t n, cudaStream_t s) {
   if (n) iota_kernel<<<blocks_for(n), kBlock, 0, s>>>(a, n);

@@ -80,6 +80,10 @@ void launch_cell_starts(const uint32_t* sorted_keys, uint32_t n, uint32_t slots,
 // dst[k] = src[order[k]] for elements of elem_size bytes (1, 2, 4, 8, 12 or 16).
 void launch_gather(const void* src, void* dst, size_t elem_size, const uint32_t* order, uint32_t n,
                    cudaStream_t s);
+// After a sort of n particles into `order` (new index k held old index order[k]): every old
+// index in list[0, count) becomes its new one (inverse: n words of scratch).
+void launch_renumber(uint32_t* list, uint32_t count, const uint32_t* order, uint32_t n, uint32_t* inverse,
+                     cudaStream_t s);
 // flags[c] = 1 for every cell c holding an active fluid particle (flags zeroed by the caller).
 void launch_cell_fluid_flags(const DeviceParticles& d, const uint32_t* cell_start, uint32_t cell_count,
                              uint8_t* flags, cudaStream_t s);
@@ -98,8 +102,10 @@ void launch_interaction(int variant, const InteractionArgs& a, cudaStream_t s);
 // Ghost-node reconstruction of every active boundary particle with a normal: density,
 // boundmode and (new mDBC) vel_visc; counts[k] += particles that took BoundMode k. `motions`
 // must hold every motion slot (wall accelerations of the new mDBC's pressure cloning).
+// bound_list: the current indices of all boundary particles, one thread each, in the order of
+// their ghost nodes' cells (so that a warp's ghosts share cells and walk them in step).
 void launch_mdbc(const InteractionArgs& a, const MotionBatch& motions, const int* motion_of_mk, int mk_count,
-                 uint32_t* counts, cudaStream_t s);
+                 const uint32_t* bound_list, uint32_t bound_count, uint32_t* counts, cudaStream_t s);
 
 // --- integration (cuda_integrate.cu) ----------------------------------------------------
 void launch_flag_fluid(const IntegrationArgs& a, cudaStream_t s);

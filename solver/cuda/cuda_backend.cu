@@ -124,8 +124,7 @@ void CudaBackend::setup(const BackendSetup& s) {
   cell_bits_ = 1;
   while ((uint64_t(1) << cell_bits_) <= nc) ++cell_bits_;  // keys 0..nc (nc: flagged)
   cell_start_.allocate((nc + 2) * sizeof(uint32_t));
-  if (p.bound != BoundModel::DBC) cell_has_fluid_.allocate(nc);
-  else cell_has_fluid_.release();
+  cell_has_fluid_.allocate(nc);
   upload_vector(motion_of_mk_, s.motion_of_mk);
   mk_count_ = int(s.motion_of_mk.size());
   mdbc_counts_.allocate(kBoundModeCount * sizeof(uint32_t));
@@ -146,7 +145,7 @@ DeviceParticles CudaBackend::view() const {
   d.normal = normal_.as<float3>();
   d.tau = tau_.as<Sym3f>();
   d.boundmode = boundmode_.as<uint8_t>();
-  d.vel_visc = vel_visc_.as<float3>();
+  d.vel_visc = vel_visc_.as<float4>();
   d.n = n_;
   return d;
 }
@@ -194,8 +193,16 @@ void CudaBackend::upload(const ParticleArrays& p) {
     bound_list_.release();
     bound_count_ = 0;
   }
-  if (bound == BoundModel::MdbcNew) upload_vector(vel_visc_, p.vel);  // Vec3f = float3
-  else vel_visc_.release();
+  if (bound == BoundModel::MdbcNew) {
+    std::vector<float4> vv(n);
+    for (size_t i = 0; i < n; ++i) {
+      const bool off = p.boundmode.size() == n && boundmode_is_off(p.boundmode[i]);
+      vv[i] = make_float4(p.vel[i].x, p.vel[i].y, p.vel[i].z, off ? 0.f : setup_.physics.mass_bound);
+    }
+    upload_vector(vel_visc_, vv);
+  } else {
+    vel_visc_.release();
+  }
   excl_.allocate(n);
   acedrho_.allocate(n * sizeof(float4));
   cuda_check(cudaMemset(excl_.as<void>(), 0, n), "cudaMemset");
@@ -292,7 +299,7 @@ void CudaBackend::sort_and_permute(int end_bit, bool with_cell_starts) {
   permute_via_scratch(velrho_pre_, 16);
   permute_via_scratch(normal_, 12);
   permute_via_scratch(boundmode_, 1);
-  permute_via_scratch(vel_visc_, 12);
+  permute_via_scratch(vel_visc_, 16);
   // acedrho and tau are recomputed by the next interaction before anything reads them.
   launch_renumber(bound_list_.as<uint32_t>(), bound_count_, order_.as<uint32_t>(), n_, sort_.as<uint32_t>(), stream_);
 }
@@ -312,11 +319,9 @@ void CudaBackend::build_neighbours() {
   time_begin(Pass::Neighbours);
   launch_cell_keys(grid_, view(), sort_keys(), stream_);
   sort_and_permute(cell_bits_, true);
-  if (!cell_has_fluid_.empty()) {
-    cuda_check(cudaMemsetAsync(cell_has_fluid_.as<void>(), 0, cell_has_fluid_.bytes(), stream_), "cudaMemsetAsync");
-    launch_cell_fluid_flags(view(), cell_start_.as<uint32_t>(), uint32_t(grid_.cell_count()),
-                            cell_has_fluid_.as<uint8_t>(), stream_);
-  }
+  cuda_check(cudaMemsetAsync(cell_has_fluid_.as<void>(), 0, cell_has_fluid_.bytes(), stream_), "cudaMemsetAsync");
+  launch_cell_fluid_flags(view(), cell_start_.as<uint32_t>(), uint32_t(grid_.cell_count()),
+                          cell_has_fluid_.as<uint8_t>(), stream_);
   time_end();
 }
 
@@ -361,6 +366,7 @@ InteractionResult CudaBackend::interact() {
   a.grid = grid_;
   a.d = view();
   a.cell_start = cell_start_.as<uint32_t>();
+  a.cell_has_fluid = cell_has_fluid_.as<uint8_t>();
   a.dt_all_particles = setup_.dt_all_particles;
   a.out = dev;
   launch_interaction(variant_, a, stream_);

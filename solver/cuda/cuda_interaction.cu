@@ -34,15 +34,17 @@ __device__ __forceinline__ NeighbourData neighbour_data(const PhysicsParams& p, 
   const float4 vr = d.velrho[j];
   nd.vel = Vec3f(vr.x, vr.y, vr.z);
   nd.vel_visc = nd.vel;
-  if (O::bound(p) == BoundModel::MdbcNew && !nd.fluid && d.vel_visc) {
-    const float3 t = d.vel_visc[j];
-    nd.vel_visc = Vec3f(t.x, t.y, t.z);
-  }
   nd.rho = vr.w;
   nd.press = tait_pressure(p.eos, nd.rho);
   if (O::kernel(p) == KernelType::CubicSpline) nd.tensile = tensile_coef(nd.press, nd.rho);
   nd.mass = nd.fluid ? p.mass_fluid : p.mass_bound;
-  if (O::bound(p) != BoundModel::DBC && !nd.fluid && d.boundmode && boundmode_is_off(d.boundmode[j])) nd.mass = 0.f;
+  if (O::bound(p) == BoundModel::MdbcNew && !nd.fluid && d.vel_visc) {
+    const float4 t = d.vel_visc[j];  // one 16-byte load: the viscous velocity and the mass (0 when off)
+    nd.vel_visc = Vec3f(t.x, t.y, t.z);
+    nd.mass = t.w;
+  } else if (O::bound(p) != BoundModel::DBC && !nd.fluid && d.boundmode && boundmode_is_off(d.boundmode[j])) {
+    nd.mass = 0.f;
+  }
   if (sps && nd.fluid) nd.tau = d.tau[j];
   return nd;
 }
@@ -127,14 +129,17 @@ __global__ void __launch_bounds__(kBlock, InteractionMinBlocks<O>::value) intera
   }
   FluidAccum acc;
   BoundAccum bacc;
+  // A boundary particle takes fluid neighbours only, so it skips the rows of dry cells.
   if (fluid || bound)
-    for_each_neighbour(a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi),
-                       support2, [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
-                         const bool fluid_j = type_of(q) == fluid_type;
-                         if (j == i || !(fluid || fluid_j)) return;
-                         if (fluid) fluid_pair<O>(p, si, neighbour_data<O>(p, d, j, fluid_j, p.sps), dr, r2, acc);
-                         else bound_pair<O>(p, vel, vr.w, neighbour_data<O>(p, d, j, fluid_j, false), dr, r2, bacc);
-                       });
+    for_each_neighbour(
+        a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi), support2,
+        [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
+          const bool fluid_j = type_of(q) == fluid_type;
+          if (j == i || !(fluid || fluid_j)) return;
+          if (fluid) fluid_pair<O>(p, si, neighbour_data<O>(p, d, j, fluid_j, p.sps), dr, r2, acc);
+          else bound_pair<O>(p, vel, vr.w, neighbour_data<O>(p, d, j, fluid_j, false), dr, r2, bacc);
+        },
+        fluid ? nullptr : a.cell_has_fluid);
   float ace2 = 0, vel2 = 0, visc = 0;
   if (fluid) {
     d.acedrho[i] = make_float4(acc.acc.x, acc.acc.y, acc.acc.z, fluid_drho<O>(p, acc));

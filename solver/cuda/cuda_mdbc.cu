@@ -16,23 +16,6 @@ constexpr int kBlock = 128;
 
 __device__ __forceinline__ uint8_t boundmode_of(MdbcBranch br) { return uint8_t(1 + int(br)); }
 
-__device__ __forceinline__ bool stencil_has_fluid(const CellGrid& g, const uint8_t* flags, const CellCoord& c) {
-  double unused;
-  for (int oz = -1; oz <= 1; ++oz) {
-    int nz;
-    if (!g.neighbour_coord(c.z, oz, 2, nz, unused)) continue;
-    for (int oy = g.dim == 3 ? -1 : 0; oy <= (g.dim == 3 ? 1 : 0); ++oy) {
-      int ny = 0;
-      if (g.dim == 3 && !g.neighbour_coord(c.y, oy, 1, ny, unused)) continue;
-      for (int ox = -1; ox <= 1; ++ox) {
-        int nx;
-        if (g.neighbour_coord(c.x, ox, 0, nx, unused) && flags[g.index(nx, ny, nz)]) return true;
-      }
-    }
-  }
-  return false;
-}
-
 template <int D, KernelType K>
 __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionBatch motions,
                                                       const int* motion_of_mk, int mk_count,
@@ -58,16 +41,16 @@ __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionB
   const Vec3d og = cell_origin(grid, cg);
   // Float sums about rho0 (FP32 throughput; mdbc.h says why no digits are lost).
   MdbcGhostSums<D, float> s(p.rho0);
-  // A ghost with no fluid in its 27 cells (a dry wall) skips the walk: the sums stay empty,
-  // as the walk would leave them.
-  const bool walk = corrected && stencil_has_fluid(grid, a.cell_has_fluid, cg);
-  if (walk)
-    for_each_neighbour(grid, a.cell_start, d.pos, cg, Vec3f(xg - og), 4.f * p.h * p.h,
-                       [&](uint32_t j, const Vec3f& dr, float, const float4& q) {
-                         if (type_of(q) != fluid) return;
-                         const float4 vr = d.velrho[j];
-                         s.template add_neighbour<K, float>(p.kc, dr, p.mass_fluid, vr.w, Vec3f(vr.x, vr.y, vr.z));
-                       });
+  // Rows of cells without fluid are skipped (a dry wall walks nothing): the sums are the same.
+  if (corrected)
+    for_each_neighbour(
+        grid, a.cell_start, d.pos, cg, Vec3f(xg - og), 4.f * p.h * p.h,
+        [&](uint32_t j, const Vec3f& dr, float, const float4& q) {
+          if (type_of(q) != fluid) return;
+          const float4 vr = d.velrho[j];
+          s.template add_neighbour<K, float>(p.kc, dr, p.mass_fluid, vr.w, Vec3f(vr.x, vr.y, vr.z));
+        },
+        a.cell_has_fluid);
   if (bound) {
     uint8_t mode = kBoundModeDbc;
     if (corrected) {
@@ -84,8 +67,9 @@ __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionB
           accel = Vec3f(motion_acceleration(motions.steps[slot], xb));
         const MdbcNewResult<float> r = mdbc_new(s, nb, Vec3f(vr.x, vr.y, vr.z), accel, mdbc_new_params(p));
         vr.w = r.rho;
-        d.vel_visc[i] = make_float3(r.tangential.x, r.tangential.y, r.tangential.z);
         mode = boundmode_of(r.branch);
+        d.vel_visc[i] =
+            make_float4(r.tangential.x, r.tangential.y, r.tangential.z, boundmode_is_off(mode) ? 0.f : p.mass_bound);
       }
       d.velrho[i] = vr;
     }

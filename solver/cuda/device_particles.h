@@ -32,7 +32,8 @@ struct DeviceParticles {
   float4* acedrho = nullptr;     // dv/dt without gravity (xyz), drho/dt (w)
   float3* normal = nullptr;      // mDBC normals, null when the case has none
   uint8_t* boundmode = nullptr;  // mDBC: BoundMode code of boundary particles; null for DBC
-  float3* vel_visc = nullptr;    // new mDBC: tangential velocity of boundary particles; else null
+  float4* vel_visc = nullptr;    // new mDBC, boundary particles: the velocity of the viscous term
+                                 // (xyz) and the mass a neighbour sees (w: 0 when off); else null
   Sym3f* tau = nullptr;          // SPS stress, null unless 3D laminar+SPS
   uint32_t n = 0;
 };
@@ -50,7 +51,7 @@ struct InteractionArgs {
   CellGrid grid;
   DeviceParticles d;
   const uint32_t* cell_start = nullptr;  // CSR over cell keys 0..nc (nc: the flagged bucket)
-  const uint8_t* cell_has_fluid = nullptr;  // mDBC: 1 where a cell holds fluid (this sort)
+  const uint8_t* cell_has_fluid = nullptr;  // 1 where a cell holds active fluid (this sort)
   bool dt_all_particles = false;
   DeviceScalars* out = nullptr;
 };

@@ -14,16 +14,24 @@ namespace sph {
 // periodic image of x_j through a wrap); includes i itself (r2 = 0). The query point is given
 // by its cell c and its offset from that cell's origin (a ghost node works as well as a
 // particle). Host-callable too, so that a host test can check it against the CPU CellList.
+// With fluid_cells (a byte per cell, 1 where the cell holds fluid), a row of cells none of
+// which holds fluid is skipped: for callers that only take fluid neighbours (boundary
+// particles, ghost nodes), the same calls in the same order, without walking dry walls.
 template <class Fn>
 SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __restrict__ start,
                                           const float4* __restrict__ pos, const CellCoord& c, const Vec3f& oi,
-                                          float support2, Fn&& fn) {
+                                          float support2, Fn&& fn, const uint8_t* fluid_cells = nullptr) {
   const float csx = float(g.cell_size.x), csy = float(g.cell_size.y), csz = float(g.cell_size.z);
   const int ylo = g.dim == 3 ? -1 : 0, yhi = g.dim == 3 ? 1 : 0;
   // Cells first..last (consecutive x) of row (ny, nz); the first lies kx cells from c along x.
   auto visit = [&](int first, int last, int kx, int ny, int nz, float ys, float zs) {
     const uint32_t base = uint32_t(g.index(first, ny, nz));
     const int cells = last - first + 1;
+    if (fluid_cells) {
+      bool wet = false;
+      for (int k = 0; k < cells; ++k) wet = wet || fluid_cells[base + k];
+      if (!wet) return;
+    }
     const uint32_t b = start[base], e = start[base + cells];
     const uint32_t b1 = cells > 1 ? start[base + 1] : e, b2 = cells > 2 ? start[base + 2] : e;
     const float x0 = oi.x - float(kx) * csx, x1 = oi.x - float(kx + 1) * csx, x2 = oi.x - float(kx + 2) * csx;

@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "common/case_description.h"
 #include "solver/cpu/cell_list.h"
 #include "solver/cuda/neighbour_walk.cuh"
 
@@ -25,12 +26,21 @@ struct WalkCase {
 
 class GpuNeighbourWalk : public ::testing::TestWithParam<WalkCase> {};
 
-TEST_P(GpuNeighbourWalk, SamePairsInSameOrderAsCpuCellList) {
-  const WalkCase s = GetParam();
+// Random particles (type k % 3 in sorted order) in the case's grid, listed by the CPU CellList
+// and laid out as the device holds them: sorted, cell-relative, with the CSR of cell starts.
+struct WalkSetup {
+  CellGrid grid;
+  double support = 0.11;
+  CellList cells;
+  std::vector<Vec3d> sorted;
+  std::vector<uint32_t> start;
+  std::vector<float4> rel;
+};
+
+void make_walk_setup(const WalkCase& s, WalkSetup& w) {
   const Vec3d lo{-0.3, s.dim == 3 ? 0.1 : 0.0, -0.2}, hi{0.7, s.dim == 3 ? 0.6 : 0.0, 0.5};
-  const double support = 0.11, support2 = support * support;
   bool ok = false;
-  const CellGrid grid = make_cell_grid(lo, hi, support, s.dim, s.px, s.py, ok);
+  w.grid = make_cell_grid(lo, hi, w.support, s.dim, s.px, s.py, ok);
   ASSERT_TRUE(ok);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
@@ -43,17 +53,28 @@ TEST_P(GpuNeighbourWalk, SamePairsInSameOrderAsCpuCellList) {
   std::vector<uint8_t> flagged(n, 0);
   for (size_t i = 0; i < n; i += 97) flagged[i] = 1;
 
-  CellList cells;
-  cells.build(grid, pos.data(), flagged.data(), n);
-  std::vector<Vec3d> sorted(n);
-  for (size_t k = 0; k < n; ++k) sorted[k] = pos[cells.order()[k]];
+  w.cells.build(w.grid, pos.data(), flagged.data(), n);
+  w.sorted.resize(n);
+  for (size_t k = 0; k < n; ++k) w.sorted[k] = pos[w.cells.order()[k]];
   // The device's CSR of cell starts: start[c] for cells and the flagged bucket, then n.
-  const int nc = grid.cell_count();
-  std::vector<uint32_t> start(size_t(nc) + 2);
-  for (int c = 0; c <= nc; ++c) start[c] = cells.begin(c);
-  start[nc + 1] = uint32_t(n);
-  std::vector<float4> rel(n);
-  for (size_t k = 0; k < n; ++k) rel[k] = cell_position(grid, sorted[k], uint8_t(k % 3));
+  const int nc = w.grid.cell_count();
+  w.start.resize(size_t(nc) + 2);
+  for (int c = 0; c <= nc; ++c) w.start[c] = w.cells.begin(c);
+  w.start[nc + 1] = uint32_t(n);
+  w.rel.resize(n);
+  for (size_t k = 0; k < n; ++k) w.rel[k] = cell_position(w.grid, w.sorted[k], uint8_t(k % 3));
+}
+
+TEST_P(GpuNeighbourWalk, SamePairsInSameOrderAsCpuCellList) {
+  WalkSetup w;
+  make_walk_setup(GetParam(), w);
+  if (HasFatalFailure()) return;
+  const CellGrid& grid = w.grid;
+  const CellList& cells = w.cells;
+  const double support = w.support, support2 = support * support;
+  const std::vector<Vec3d>& sorted = w.sorted;
+  const std::vector<uint32_t>& start = w.start;
+  const std::vector<float4>& rel = w.rel;
 
   // Float rounding of an offset (< 2 cells) and of the cell shift: a few ulps of 3 supports.
   const double tol = 4.0 * 3.0 * support * 0x1p-24;
@@ -94,6 +115,43 @@ TEST_P(GpuNeighbourWalk, SamePairsInSameOrderAsCpuCellList) {
   EXPECT_LT(worst, tol);
   EXPECT_GT(pairs, 10 * cells.active_count());  // the walk found neighbours at all
   EXPECT_LE(at_cutoff, pairs / 10000);           // and almost none sit at the cut-off
+}
+
+// With fluid_cells, the walk skips the rows of cells that hold no fluid (type Fluid = 2), and
+// nothing else: the fluid neighbours it reports are the plain walk's, in the same order. Fluid
+// only where x < 0.1 here, so that many rows are dry.
+TEST_P(GpuNeighbourWalk, FluidCellsSkipOnlyRowsWithoutFluid) {
+  WalkSetup w;
+  make_walk_setup(GetParam(), w);
+  if (HasFatalFailure()) return;
+  const uint8_t fluid = uint8_t(ParticleType::Fluid);
+  for (size_t k = 0; k < w.rel.size(); ++k)
+    if (w.sorted[k].x >= 0.1 && type_of(w.rel[k]) == fluid) w.rel[k] = cell_position(w.grid, w.sorted[k], 0);
+  std::vector<uint8_t> wet(size_t(w.grid.cell_count()), 0);
+  for (size_t k = 0; k < w.cells.active_count(); ++k)
+    if (type_of(w.rel[k]) == fluid) wet[cell_index_of(w.rel[k])] = 1;
+  const float support2 = float(w.support * w.support);
+  size_t fluid_pairs = 0, calls_plain = 0, calls_skipping = 0;
+  for (size_t i = 0; i < w.cells.active_count(); ++i) {
+    const CellCoord c = cell_coord_of_index(w.grid, cell_index_of(w.rel[i]));
+    std::vector<uint32_t> plain, skipping;
+    for_each_neighbour(w.grid, w.start.data(), w.rel.data(), c, offset_of(w.rel[i]), support2,
+                       [&](uint32_t j, const Vec3f&, float, const float4& q) {
+                         ++calls_plain;
+                         if (type_of(q) == fluid) plain.push_back(j);
+                       });
+    for_each_neighbour(
+        w.grid, w.start.data(), w.rel.data(), c, offset_of(w.rel[i]), support2,
+        [&](uint32_t j, const Vec3f&, float, const float4& q) {
+          ++calls_skipping;
+          if (type_of(q) == fluid) skipping.push_back(j);
+        },
+        wet.data());
+    ASSERT_EQ(plain, skipping) << "particle " << i;
+    fluid_pairs += plain.size();
+  }
+  EXPECT_GT(fluid_pairs, w.cells.active_count());  // fluid neighbours were found at all
+  EXPECT_LT(calls_skipping, calls_plain * 3 / 4);  // and the dry rows (most of the box) were skipped
 }
 
 // Integration in cell-relative float (DESIGN.md section 5): 10^5 steps of a particle re-binned

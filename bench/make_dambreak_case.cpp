@@ -20,6 +20,7 @@
 
 #include "common/error.h"
 #include "neighbour_stats.h"
+#include "warp_stats.h"
 #include "tank_builder.h"
 
 namespace {
@@ -100,7 +101,7 @@ Vec3f wall_normal(const Vec3d& x, double length, double width, const Box& ob, do
 int main(int argc, char** argv) {
   double dp = 0.01, coefh = 1.0, coefsound = 20;
   int layers = 3;
-  bool stats = true;
+  bool stats = true, warp_stats = false;
   std::string out;
   CLI::App app{"make_dambreak_case: SPHERIC Test 2 dam break (tank 3.22 x 1 x 1 m, column 1.228 x 1 x 0.55 m, box\n"
                "obstacle) on the dp lattice; writes OUTDIR/dbc and OUTDIR/mdbc (new mDBC, SlipMode 2) and\n"
@@ -113,6 +114,9 @@ int main(int argc, char** argv) {
   app.add_option("--coefsound", coefsound, "c0 = coefsound sqrt(g 0.55)")->check(CLI::PositiveNumber);
   app.add_option("--layers", layers, "wall layers (3 cover 2h = 3.46 dp)")->check(CLI::Range(1, 20));
   app.add_flag("!--no-stats", stats, "skip the neighbour count (stats.txt)");
+  app.add_flag("--warp-stats", warp_stats,
+               "also count the DBC pass's pair-body runs per warp, plain and tiled walk (bench/warp_stats.h; "
+               "about as long again as the neighbour count)");
   CLI11_PARSE(app, argc, argv);
   try {
     sph::test::TankSpec s;
@@ -170,6 +174,11 @@ int main(int argc, char** argv) {
       const sph::bench::NeighbourStats ns = sph::bench::count_neighbours(bc.cd, p);
       sph::bench::write_stats(st, ns);
       sph::bench::write_stats(std::cout, ns);
+    }
+    if (warp_stats) {
+      const sph::bench::WarpStats ws = sph::bench::count_warp_bodies(bc.cd, p);
+      sph::bench::write_warp_stats(st, ws);
+      sph::bench::write_warp_stats(std::cout, ws);
     }
     if (!st) sph::fail(out, "/stats.txt: write failed");
   } catch (const sph::Error& e) {

@@ -15,7 +15,7 @@ if(SPH_BUILD_GENCASE)
   list(APPEND parts gencase)
 endif()
 if(SPH_BUILD_SOLVER)
-  list(APPEND parts solver mdbc gpu)
+  list(APPEND parts solver mdbc gpu bench)
   if(SPH_BUILD_GENCASE)
     list(APPEND parts mdbc_e2e)  # gencase -> solve
   endif()

@@ -113,11 +113,11 @@ void RunOutput::log_excluded(const std::vector<ExcludedParticle>& e, size_t firs
   std::fflush(excluded_);
 }
 
-void RunOutput::write_snapshot(int part, const SnapshotInfo& info, const ParticleArrays& p) {
+void RunOutput::write_snapshot(int part, const SnapshotInfo& info, ParticleArrays p) const {
   ParticleFile f;
   f.info = info;
   f.info.part = part;
-  f.particles = p;
+  f.particles = std::move(p);
   write_particle_file(snapshot_path(dir_, part), f);
 }
 

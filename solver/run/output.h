@@ -41,7 +41,9 @@ class RunOutput {
   void open_logs(const std::string* from_dir, uint64_t restart_step, double restart_time);
   void log_step(const LogRow& r);
   void log_excluded(const std::vector<ExcludedParticle>& e, size_t first, double time);
-  void write_snapshot(int part, const SnapshotInfo& info, const ParticleArrays& p);
+  // Thread-safe against the logs (it touches no member but the directory): the run writes each
+  // snapshot from a background thread while it goes on.
+  void write_snapshot(int part, const SnapshotInfo& info, ParticleArrays p) const;
   // boundmode.csv (mDBC runs): per snapshot, the boundary particles in each BoundMode.
   void log_boundmode(int part, double time, const uint64_t (&counts)[kBoundModeCount]);
   void flush();

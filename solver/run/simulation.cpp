@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 
 #include "common/case_description.h"
 #include "common/error.h"
@@ -250,6 +251,12 @@ RunSummary run_simulation(const RunOptions& opt) {
   };
   SnapshotInfo info;
   uint64_t snapshot_step = l.restart ? step : ~uint64_t(0);
+  // A snapshot's file is written by a background thread while the run goes on (at most one at
+  // a time); waiting for it rethrows the writer's error, e.g. a full disk.
+  std::future<void> writing;
+  auto wait_writing = [&]() {
+    if (writing.valid()) writing.get();
+  };
   auto snapshot = [&]() {
     snapshot_step = step;
     collect(time);
@@ -258,7 +265,10 @@ RunSummary run_simulation(const RunOptions& opt) {
     info.time = time;
     info.step = step;
     info.excluded = excluded_total;
-    out.write_snapshot(part, info, p);
+    wait_writing();
+    writing = std::async(std::launch::async, [&out, part, info, p = std::move(p)]() mutable {
+      out.write_snapshot(part, info, std::move(p));
+    });
     uint64_t counts[kBoundModeCount];
     if (backend->boundmode_counts(counts)) out.log_boundmode(part, time, counts);
     out.flush();
@@ -336,6 +346,7 @@ RunSummary run_simulation(const RunOptions& opt) {
     ++part;
     snapshot();
   }
+  wait_writing();
   progress.update(time, step, backend->size(), true);
   progress.finish();
 

@@ -83,6 +83,21 @@ TEST(SolveCli, BadInputFailsWithAMessage) {
   EXPECT_NE(slurp(err).find("tiny.bin"), std::string::npos) << slurp(err);
 }
 
+// Snapshots are written by a background thread while the run goes on: a snapshot that cannot be
+// written (a directory already holds its name) still stops the run with exit 1 and the file's
+// name, and leaves no temporary behind; the snapshots before it are complete.
+TEST(SolveCli, ASnapshotThatCannotBeWrittenFailsTheRun) {
+  const std::string dir = scratch_dir("cli_unwritable");
+  const std::string casep = write_case(tiny(), dir + "/case", "tiny");
+  const std::string out = dir + "/out", err = dir + "/err.txt";
+  fs::create_directories(fs::path(out) / "Part_0001.bin" / "blocker");
+  EXPECT_EQ(run(casep + " " + out + " --device cpu --tmax 0.03 --tout 0.01 --threads 1 --quiet", err), 1);
+  EXPECT_NE(slurp(err).find("Part_0001.bin"), std::string::npos) << slurp(err);
+  EXPECT_NEAR(read_particle_info(snapshot_path(out, 0)).time, 0.0, 1e-12);
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+}
+
 // Shifting takes DualSPHysics's modes 0-3 and the Symplectic scheme, ShiftCorrection 0 or 1:
 // other values exit 1 naming the key, the value and what is expected, before any snapshot is
 // written; mode 3 runs, with and without the density correction.

@@ -5,6 +5,7 @@
 #   DP=...        particle spacing          DEVICE=cpu|gpu   backend (default cpu)
 #   TMAX=...      simulated time (s)        TOUT=...         snapshot interval (s)
 #   THREADS=N     CPU threads (default: all) WORK=DIR        output folder (default out)
+#   TOUT_WINDOW=T0,T1,DT   also a snapshot every DT s from T0 to T1 (solve --tout-window)
 #   DEF=FILE      the case definition gencase reads (default CASE_Def.xml)
 ROOT     := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
 BIN      ?= $(ROOT)/build/bin
@@ -14,6 +15,7 @@ DEVICE   ?= cpu
 THREADS  ?=
 WORK     ?= out
 GENCASE_FLAGS ?=
+TOUT_WINDOW ?=
 DEF      ?= $(CASE)_Def.xml
 
 CASEDIR := $(WORK)/case
@@ -27,7 +29,8 @@ gencase:
 
 solve: gencase
 	$(BIN)/solve $(CASEDIR)/$(CASE) $(RUNDIR) --device $(DEVICE) --tmax $(TMAX) --tout $(TOUT) \
-	  $(if $(and $(THREADS),$(filter cpu,$(DEVICE))),--threads $(THREADS)) $(if $(BOUNDARY),--boundary $(BOUNDARY))
+	  $(if $(and $(THREADS),$(filter cpu,$(DEVICE))),--threads $(THREADS)) $(if $(BOUNDARY),--boundary $(BOUNDARY)) \
+	  $(if $(TOUT_WINDOW),--tout-window $(TOUT_WINDOW))
 
 clean:
 	rm -rf $(WORK)

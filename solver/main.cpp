@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
       "solve: weakly compressible SPH time loop (DBC walls, Symplectic/Verlet, CPU or CUDA backend).\n"
       "  solve CASEDIR/CASE OUTDIR [options]       run the case CASEDIR/CASE.xml made by gencase\n"
       "  solve --restart OUTDIR/Part_NNNN [CASEDIR/CASE] OUTDIR2   continue a run from a snapshot\n"
-      "Writes OUTDIR/case.xml, Part_NNNN.bin every TimeOut, runlog.csv and excluded.csv."};
+      "Writes OUTDIR/case.xml, Part_NNNN.bin every TimeOut (and every DT of --tout-window), runlog.csv and\n"
+      "excluded.csv."};
   app.add_option("paths", positional, "CASEDIR/CASE (the case XML without .xml) and OUTDIR; with --restart, "
                                       "only OUTDIR is needed")
       ->expected(1, 2);
@@ -21,6 +22,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"cpu", "gpu", "auto"}));
   app.add_option("--tmax", opt.tmax, "simulated time to reach (s), overrides TimeMax");
   app.add_option("--tout", opt.tout, "interval between snapshots (s), overrides TimeOut");
+  std::vector<double> window;
+  app.add_option("--tout-window", window,
+                 "T0,T1,DT: also a snapshot every DT s from T0 to T1 (e.g. a finely sampled impact); not kept "
+                 "in OUTDIR/case.xml, so give it again on a restart")
+      ->delimiter(',')
+      ->expected(3);
   app.add_option("--restart", opt.restart,
                  "continue from this snapshot (OUTDIR/Part_NNNN, with or without .bin); reads OUTDIR/case.xml");
   app.add_option("--boundary", opt.boundary, "override the case's wall model: dbc, mdbc (SlipMode 1), "
@@ -35,6 +42,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  if (!window.empty()) opt.tout_window = sph::OutputWindow{window[0], window[1], window[2]};
   if (opt.restart.empty()) {
     if (positional.size() != 2) {
       std::fprintf(stderr, "solve: expected CASEDIR/CASE OUTDIR (see --help)\n");

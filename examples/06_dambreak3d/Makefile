@@ -5,6 +5,8 @@
 #   make DEVICE=gpu           run on the GPU (default: cpu)
 #   make TMAX=0.5             simulated time (s); 0.5 s covers the first impact on the box (P1-P4 peak
 #                             by 0.46 s) and the reservoir gauge H1 at 0.40 and 0.48 s
+#   make TOUT_WINDOW=0.38,0.5,0.0005   also sample the first impact every 0.5 ms (snapshots
+#                             and gauges; about 240 more snapshots)
 #   make vtk                  also write VTK files of the snapshots (ParaView)
 #   make check                compare with the experiment (runs everything it needs)
 #   make clean

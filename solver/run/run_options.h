@@ -3,6 +3,8 @@
 #include <optional>
 #include <string>
 
+#include "solver/run/output_schedule.h"
+
 namespace sph {
 
 // What `solve` was asked to do (solver/main.cpp fills it from the command line).
@@ -11,6 +13,7 @@ struct RunOptions {
   std::string out_dir;
   std::string device = "auto";  // auto | cpu | gpu
   std::optional<double> tmax, tout;
+  std::optional<OutputWindow> tout_window;  // snapshots every dt within [t0, t1] too
   std::string restart;        // OUTDIR/Part_NNNN[.bin]; empty: fresh run
   std::string boundary;       // "", dbc, mdbc, mdbc-noslip, mdbc-freeslip
   int threads = 0;

@@ -12,6 +12,7 @@
 #include "solver/backend.h"
 #include "solver/run/motion_driver.h"
 #include "solver/run/output.h"
+#include "solver/run/output_schedule.h"
 #include "solver/run/progress.h"
 
 namespace sph {
@@ -162,7 +163,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   Parameters& par = cd.parameters;
   if (opt.tmax) par.time_max = *opt.tmax;
   if (opt.tout) par.time_out = *opt.tout;
-  if (!(par.time_out > 0)) fail("TimeOut must be > 0, got ", par.time_out);
+  const OutputSchedule schedule(par.time_out, opt.tout_window);
   const BoundModel case_bmodel = bound_model(par);
   const SlipMode case_slip = par.slip_mode;
   apply_boundary_override(par, opt.boundary);
@@ -209,7 +210,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   uint64_t step = l.pf.info.step;
   uint64_t excluded_total = l.pf.info.excluded;
   int part = l.restart ? l.pf.info.part : 0;
-  const double tmax = par.time_max, tout = par.time_out;
+  const double tmax = par.time_max;
 
   if (!opt.quiet) {
     const char* dims = cd.constants.dim == 2 ? "2D" : "3D";
@@ -283,7 +284,8 @@ RunSummary run_simulation(const RunOptions& opt) {
   const uint64_t step0 = step;
   uint64_t bm_sum[kBoundModeCount] = {}, bm_steps = 0;  // mDBC branch counts summed over the steps
   uint64_t dt_at_min = 0;  // steps whose dt was raised to DtMin
-  const double eps = 1e-9 * tout;
+  const double eps = schedule.eps();
+  double next_out = schedule.next_after(time);
   while (time < tmax - eps && (opt.max_steps == 0 || step - step0 < opt.max_steps)) {
     backend->build_neighbours();
     {
@@ -335,9 +337,10 @@ RunSummary run_simulation(const RunOptions& opt) {
     }
     out.log_step(row);
 
-    if (time >= double(part + 1) * tout - eps) {
+    if (time >= next_out - eps) {
       ++part;
       snapshot();
+      next_out = schedule.next_after(time);
     }
     progress.update(time, step, backend->size());
   }

@@ -9,6 +9,7 @@
 #include <functional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "solver/run/output.h"
 #include "tank_builder.h"
@@ -81,6 +82,27 @@ TEST(SolveCli, BadInputFailsWithAMessage) {
   std::ofstream(dir + "/case/tiny.bin", std::ios::trunc) << "garbage";
   EXPECT_EQ(run(casep + " " + dir + "/out4 --device cpu", err), 1);
   EXPECT_NE(slurp(err).find("tiny.bin"), std::string::npos) << slurp(err);
+}
+
+// --tout-window adds snapshots every DT inside [T0, T1] to those every TimeOut, numbered in
+// time order; a malformed window (bad values, or not three numbers) exits non-zero, naming the
+// option, before any output.
+TEST(SolveCli, ToutWindowAddsSnapshots) {
+  const std::string dir = scratch_dir("cli_window");
+  const std::string casep = write_case(tiny(), dir + "/case", "tiny");
+  const std::string out = dir + "/out", err = dir + "/err.txt";
+  ASSERT_EQ(run(casep + " " + out + " --device cpu --tmax 0.04 --tout 0.02 --tout-window 0.005,0.015,0.005 "
+                "--threads 1 --quiet", err), 0)
+      << slurp(err);
+  const std::vector<double> expected = {0, 0.005, 0.01, 0.015, 0.02, 0.04};
+  for (size_t k = 0; k < expected.size(); ++k)
+    EXPECT_NEAR(read_particle_info(snapshot_path(out, int(k))).time, expected[k], 0.001) << "Part " << k;
+  EXPECT_FALSE(fs::exists(snapshot_path(out, int(expected.size()))));
+  EXPECT_EQ(run(casep + " " + dir + "/out2 --device cpu --tout-window 0.02,0.01,0.001", err), 1);
+  EXPECT_NE(slurp(err).find("--tout-window"), std::string::npos) << slurp(err);
+  EXPECT_FALSE(fs::exists(dir + "/out2/Part_0000.bin"));
+  EXPECT_NE(run(casep + " " + dir + "/out3 --device cpu --tout-window 0.01,0.02", err), 0);
+  EXPECT_NE(slurp(err).find("--tout-window"), std::string::npos) << slurp(err);
 }
 
 // Snapshots are written by a background thread while the run goes on: a snapshot that cannot be

@@ -32,6 +32,12 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
+// solve with `args` exits with `rc` and names `what` on stderr.
+void expect_failure(const std::string& args, const std::string& err, int rc, const std::string& what) {
+  EXPECT_EQ(run(args, err), rc) << args;
+  EXPECT_NE(slurp(err).find(what), std::string::npos) << slurp(err);
+}
+
 BuiltCase tiny() {
   TankSpec s;
   s.dp = 0.02;
@@ -69,19 +75,16 @@ TEST(SolveCli, RunOverridesAndRestart) {
 TEST(SolveCli, BadInputFailsWithAMessage) {
   const std::string dir = scratch_dir("cli_bad");
   const std::string err = dir + "/err.txt";
-  EXPECT_EQ(run(dir + "/nothing " + dir + "/out --device cpu", err), 1);
-  EXPECT_NE(slurp(err).find("nothing.xml"), std::string::npos) << slurp(err);
+  expect_failure(dir + "/nothing " + dir + "/out --device cpu", err, 1, "nothing.xml");
   EXPECT_FALSE(fs::exists(dir + "/out/Part_0000.bin"));
 
   const std::string casep = write_case(tiny(), dir + "/case", "tiny");
   EXPECT_NE(run(casep + " " + dir + "/out2 --boundary wall", err), 0);  // not a wall model
   EXPECT_NE(run(casep, err), 0);                                         // no OUTDIR
-  EXPECT_EQ(run("--restart " + dir + "/out3/Part_0007 " + dir + "/out3", err), 1);
-  EXPECT_NE(slurp(err).find("Part_0007.bin"), std::string::npos) << slurp(err);
+  expect_failure("--restart " + dir + "/out3/Part_0007 " + dir + "/out3", err, 1, "Part_0007.bin");
   // A corrupt particle file is named in the error.
   std::ofstream(dir + "/case/tiny.bin", std::ios::trunc) << "garbage";
-  EXPECT_EQ(run(casep + " " + dir + "/out4 --device cpu", err), 1);
-  EXPECT_NE(slurp(err).find("tiny.bin"), std::string::npos) << slurp(err);
+  expect_failure(casep + " " + dir + "/out4 --device cpu", err, 1, "tiny.bin");
 }
 
 // --tout-window adds snapshots every DT inside [T0, T1] to those every TimeOut, numbered in
@@ -98,8 +101,7 @@ TEST(SolveCli, ToutWindowAddsSnapshots) {
   for (size_t k = 0; k < expected.size(); ++k)
     EXPECT_NEAR(read_particle_info(snapshot_path(out, int(k))).time, expected[k], 0.001) << "Part " << k;
   EXPECT_FALSE(fs::exists(snapshot_path(out, int(expected.size()))));
-  EXPECT_EQ(run(casep + " " + dir + "/out2 --device cpu --tout-window 0.02,0.01,0.001", err), 1);
-  EXPECT_NE(slurp(err).find("--tout-window"), std::string::npos) << slurp(err);
+  expect_failure(casep + " " + dir + "/out2 --device cpu --tout-window 0.02,0.01,0.001", err, 1, "--tout-window");
   EXPECT_FALSE(fs::exists(dir + "/out2/Part_0000.bin"));
   EXPECT_NE(run(casep + " " + dir + "/out3 --device cpu --tout-window 0.01,0.02", err), 0);
   EXPECT_NE(slurp(err).find("--tout-window"), std::string::npos) << slurp(err);
@@ -113,8 +115,8 @@ TEST(SolveCli, ASnapshotThatCannotBeWrittenFailsTheRun) {
   const std::string casep = write_case(tiny(), dir + "/case", "tiny");
   const std::string out = dir + "/out", err = dir + "/err.txt";
   fs::create_directories(fs::path(out) / "Part_0001.bin" / "blocker");
-  EXPECT_EQ(run(casep + " " + out + " --device cpu --tmax 0.03 --tout 0.01 --threads 1 --quiet", err), 1);
-  EXPECT_NE(slurp(err).find("Part_0001.bin"), std::string::npos) << slurp(err);
+  expect_failure(casep + " " + out + " --device cpu --tmax 0.03 --tout 0.01 --threads 1 --quiet", err, 1,
+                 "Part_0001.bin");
   EXPECT_NEAR(read_particle_info(snapshot_path(out, 0)).time, 0.0, 1e-12);
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();

@@ -27,7 +27,8 @@ bool accepts(const Layout& L, uint32_t i, uint32_t j, const Vec3d& dr) {
 // Lanes [k0, k1) that share cell c walk its stencil in step: returns the body runs (candidates
 // some lane accepts), adds the lanes' tests and accepted pairs.
 uint64_t plain_group(const Layout& L, uint32_t k0, uint32_t k1, uint64_t& tests, uint32_t* lane_pairs) {
-  std::vector<std::pair<uint32_t, Vec3d>> cand;  // j and r_ij of the group's first lane
+  thread_local std::vector<std::pair<uint32_t, Vec3d>> cand;  // j and r_ij of the group's first lane
+  cand.clear();
   const double all = std::numeric_limits<double>::infinity();
   L.cells.for_each_neighbour(L.pos[k0], L.pos.data(), all,
                              [&](uint32_t j, const Vec3d& dr, double) { cand.emplace_back(j, dr); });

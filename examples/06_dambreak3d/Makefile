@@ -11,7 +11,7 @@
 #   make check                compare with the experiment (runs everything it needs)
 #   make clean
 # Default dp = 0.05 m (12 000 particles, the box 4 particles deep): the quick run. Finer runs on the
-# GPU: make DP=0.015 DEVICE=gpu (278 000 particles) or DP=0.0125 (459 000), the full set.
+# GPU: make DP=0.0125 DEVICE=gpu (459 857 particles) or DP=0.01 (857 428), the full set.
 CASE     ?= DamBreak3D
 DP       ?= 0.05
 TMAX     ?= 0.5

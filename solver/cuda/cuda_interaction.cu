@@ -6,6 +6,7 @@
 #include "solver/cuda/device_memory.h"
 #include "solver/cuda/device_particles.h"
 #include "solver/cuda/neighbour_walk.cuh"
+#include "solver/cuda/warp_walk.cuh"
 #include "solver/physics/boundmode.h"
 
 namespace sph {
@@ -129,17 +130,18 @@ __global__ void __launch_bounds__(kBlock, InteractionMinBlocks<O>::value) intera
   }
   FluidAccum acc;
   BoundAccum bacc;
-  // A boundary particle takes fluid neighbours only, so it skips the rows of dry cells.
-  if (fluid || bound)
-    for_each_neighbour(
-        a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi), support2,
-        [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
-          const bool fluid_j = type_of(q) == fluid_type;
-          if (j == i || !(fluid || fluid_j)) return;
-          if (fluid) fluid_pair<O>(p, si, neighbour_data<O>(p, d, j, fluid_j, p.sps), dr, r2, acc);
-          else bound_pair<O>(p, vel, vr.w, neighbour_data<O>(p, d, j, fluid_j, false), dr, r2, bacc);
-        },
-        fluid ? nullptr : a.cell_has_fluid);
+  // A boundary particle takes fluid neighbours only (where it walks alone, it skips the rows of
+  // dry cells).
+  __shared__ float4 tiles[kBlock];
+  for_each_neighbour_warp(
+      a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi), support2,
+      fluid || bound, tiles + (threadIdx.x & ~31u), fluid ? nullptr : a.cell_has_fluid,
+      [&](uint32_t j, const float4& q) { return j != i && (fluid || type_of(q) == fluid_type); },
+      [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
+        const bool fluid_j = type_of(q) == fluid_type;
+        if (fluid) fluid_pair<O>(p, si, neighbour_data<O>(p, d, j, fluid_j, p.sps), dr, r2, acc);
+        else bound_pair<O>(p, vel, vr.w, neighbour_data<O>(p, d, j, fluid_j, false), dr, r2, bacc);
+      });
   float ace2 = 0, vel2 = 0, visc = 0;
   if (fluid) {
     d.acedrho[i] = make_float4(acc.acc.x, acc.acc.y, acc.acc.z, fluid_drho<O>(p, acc));

@@ -12,4 +12,7 @@ target_link_libraries(make_tank_case PRIVATE sph_solver_testkit CLI11::CLI11)
 if(SPH_HAVE_CUDA)
   sph_add_test(test_gpu_neighbour_walk SOURCES test_neighbour_walk.cpp LIBS sph_solver CUDA::cudart_static
                LABELS "unit")
+  # The interaction's warp walk on the device against the plain walk.
+  sph_add_test(test_gpu_warp_walk SOURCES test_warp_walk.cu LIBS sph_solver CUDA::cudart LABELS "gpu")
+  target_include_directories(test_gpu_warp_walk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

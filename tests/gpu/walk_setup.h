@@ -1,0 +1,59 @@
+#pragma once
+// The random particle layout of the neighbour-walk tests (host and device): particles of types
+// k % 3 in sorted order, listed by the CPU CellList and laid out as the CUDA backend holds them
+// (sorted, cell-relative float4, the CSR of cell starts with the flagged bucket).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "solver/cpu/cell_list.h"
+#include "solver/cuda/cell_position.h"
+
+namespace sph {
+
+struct WalkCase {
+  int dim;
+  bool px, py;
+};
+
+// Random particles (type k % 3 in sorted order) in the case's grid, listed by the CPU CellList
+// and laid out as the device holds them: sorted, cell-relative, with the CSR of cell starts.
+struct WalkSetup {
+  CellGrid grid;
+  double support = 0.11;
+  CellList cells;
+  std::vector<Vec3d> sorted;
+  std::vector<uint32_t> start;
+  std::vector<float4> rel;
+};
+
+inline void make_walk_setup(const WalkCase& s, WalkSetup& w) {
+  const Vec3d lo{-0.3, s.dim == 3 ? 0.1 : 0.0, -0.2}, hi{0.7, s.dim == 3 ? 0.6 : 0.0, 0.5};
+  bool ok = false;
+  w.grid = make_cell_grid(lo, hi, w.support, s.dim, s.px, s.py, ok);
+  ASSERT_TRUE(ok);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  const size_t n = s.dim == 2 ? 3000 : 6000;
+  std::vector<Vec3d> pos(n);
+  for (auto& x : pos)
+    x = {lo.x + (hi.x - lo.x) * (s.px ? u(rng) : 1.1 * u(rng) - 0.05),
+         s.dim == 3 ? lo.y + (hi.y - lo.y) * (s.py ? u(rng) : 1.1 * u(rng) - 0.05) : 0.0,
+         lo.z + (hi.z - lo.z) * (1.1 * u(rng) - 0.05)};
+  std::vector<uint8_t> flagged(n, 0);
+  for (size_t i = 0; i < n; i += 97) flagged[i] = 1;
+
+  w.cells.build(w.grid, pos.data(), flagged.data(), n);
+  w.sorted.resize(n);
+  for (size_t k = 0; k < n; ++k) w.sorted[k] = pos[w.cells.order()[k]];
+  // The device's CSR of cell starts: start[c] for cells and the flagged bucket, then n.
+  const int nc = w.grid.cell_count();
+  w.start.resize(size_t(nc) + 2);
+  for (int c = 0; c <= nc; ++c) w.start[c] = w.cells.begin(c);
+  w.start[nc + 1] = uint32_t(n);
+  w.rel.resize(n);
+  for (size_t k = 0; k < n; ++k) w.rel[k] = cell_position(w.grid, w.sorted[k], uint8_t(k % 3));
+}
+
+}  // namespace sph

@@ -14,6 +14,11 @@ namespace sph {
 namespace {
 
 constexpr int kBlock = 128;
+// Tiles of the warp walk per body flush (warp_walk.cuh); an experiment's knob until measured.
+#ifndef SPH_WALK_TILES
+#define SPH_WALK_TILES 4
+#endif
+constexpr int kWalkTiles = SPH_WALK_TILES;
 
 // Whether a variant can run laminar+SPS (so the SPS pass is compiled only where it may run).
 template <class O>
@@ -132,10 +137,10 @@ __global__ void __launch_bounds__(kBlock, InteractionMinBlocks<O>::value) intera
   BoundAccum bacc;
   // A boundary particle takes fluid neighbours only (where it walks alone, it skips the rows of
   // dry cells).
-  __shared__ float4 tiles[kBlock];
-  for_each_neighbour_warp(
+  __shared__ float4 tiles[kBlock * kWalkTiles];
+  for_each_neighbour_warp<kWalkTiles>(
       a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi), support2,
-      fluid || bound, tiles + (threadIdx.x & ~31u), fluid ? nullptr : a.cell_has_fluid,
+      fluid || bound, tiles + (threadIdx.x & ~31u) * kWalkTiles, fluid ? nullptr : a.cell_has_fluid,
       [&](uint32_t j, const float4& q) { return j != i && (fluid || type_of(q) == fluid_type); },
       [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
         const bool fluid_j = type_of(q) == fluid_type;

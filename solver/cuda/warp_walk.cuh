@@ -4,7 +4,7 @@
 // accepted a candidate makes the whole warp run the pair body: about a fifth of the lanes do
 // useful work there (docs/PERFORMANCE.md, v3 and v8). Here, when the warp's particles lie in one
 // row of cells, the warp walks the union of their stencil rows in tiles of 32 candidates: each
-// lane loads one candidate into shared memory, every lane tests the 32 against its own particle,
+// lane loads one candidate of a tile into shared memory, every lane tests the 32 against its own particle,
 // and then each lane runs the body over the candidates it accepted, lanes side by side. The loads
 // stay shared (a tile is 32 consecutive particles), and the body runs as often as the busiest
 // lane's accepted count per tile, not once per candidate any lane accepted. Each lane still sees
@@ -15,14 +15,17 @@ namespace sph {
 
 // Every lane of the warp must call it; lanes with active = false take part in the loads only.
 // accept(j, q): whether the lane wants candidate j (besides r^2 < support2), asked before the body.
-// tile: 32 float4 of shared memory for this warp. Falls back to each lane walking alone
-// (for_each_neighbour, with fluid_cells) when the active lanes span several rows of cells or x
-// is periodic.
-template <class Accept, class Fn>
+// Tiles (1, 2 or 4) tiles are loaded and tested before the bodies run, so that a lane's accepted
+// candidates of those tiles run back to back (the body runs as often as the busiest lane's count
+// over Tiles tiles; bench/warp_stats counts 1 and 4). tile: 32 Tiles float4 of shared memory for
+// this warp. Falls back to each lane walking alone (for_each_neighbour, with fluid_cells) when
+// the active lanes span several rows of cells or x is periodic.
+template <int Tiles, class Accept, class Fn>
 __device__ __forceinline__ void for_each_neighbour_warp(const CellGrid& g, const uint32_t* __restrict__ start,
                                                         const float4* __restrict__ pos, const CellCoord& c,
                                                         const Vec3f& oi, float support2, bool active, float4* tile,
                                                         const uint8_t* fluid_cells, Accept&& accept, Fn&& fn) {
+  static_assert(Tiles == 1 || Tiles == 2 || Tiles == 4, "1, 2 or 4 tiles per flush");
   constexpr unsigned kAll = 0xffffffffu;
   const uint32_t row = uint32_t(c.z * g.nc[1] + c.y);
   const uint32_t row_lo = __reduce_min_sync(kAll, active ? row : kAll);
@@ -60,23 +63,37 @@ __device__ __forceinline__ void for_each_neighbour_warp(const CellGrid& g, const
       const float ys = oi.y - float(oy) * csy;
       const int row_start = g.index(0, ny, nz);
       const uint32_t b = start[row_start + x_lo], e = start[row_start + x_hi + 1];
-      for (uint32_t base = b; base < e; base += 32) {
+      for (uint32_t base = b; base < e; base += 32 * Tiles) {
         __syncwarp();
-        if (base + lane < e) tile[lane] = pos[base + lane];
+#pragma unroll
+        for (int q = 0; q < Tiles; ++q)
+          if (base + 32 * q + lane < e) tile[32 * q + lane] = pos[base + 32 * q + lane];
         __syncwarp();
-        const int count = min(32, int(e - base));
-        uint32_t mine = 0;
+        // Bit t of `mine` (t < 32 Tiles): this lane accepts candidate base + t.
+        uint64_t mine[2] = {0, 0};
         if (active)
-          for (int t = 0; t < count; ++t) {
-            const float4 q = tile[t];
-            if (norm2(offset(q, row_start, ys, zs)) < support2 && accept(base + t, q)) mine |= 1u << t;
+#pragma unroll
+          for (int q = 0; q < Tiles; ++q) {
+            const int first = 32 * q, count = min(32, int(e - base) - first);
+            uint32_t m = 0;
+            for (int t = 0; t < count; ++t) {
+              const float4 c4 = tile[first + t];
+              if (norm2(offset(c4, row_start, ys, zs)) < support2 && accept(base + first + t, c4)) m |= 1u << t;
+            }
+            mine[q / 2] |= uint64_t(m) << (32 * (q % 2));
           }
-        while (mine) {
-          const int t = __ffs(mine) - 1;
-          mine &= mine - 1;
-          const float4 q = tile[t];
-          const Vec3f dr = offset(q, row_start, ys, zs);
-          fn(base + t, dr, norm2(dr), q);
+        while (mine[0] | mine[1]) {
+          int t;
+          if (mine[0]) {
+            t = __ffsll(mine[0]) - 1;
+            mine[0] &= mine[0] - 1;
+          } else {
+            t = 64 + __ffsll(mine[1]) - 1;
+            mine[1] &= mine[1] - 1;
+          }
+          const float4 c4 = tile[t];
+          const Vec3f dr = offset(c4, row_start, ys, zs);
+          fn(base + t, dr, norm2(dr), c4);
         }
       }
     }

@@ -30,9 +30,10 @@ __device__ void record(WalkResult& r, uint32_t j, float r2) {
   r.r2_sum += r2;
 }
 
+template <int Tiles>
 __global__ void walks_kernel(CellGrid g, const uint32_t* start, const float4* pos, uint32_t active_count,
                              float support2, const uint8_t* fluid_cells, WalkResult* plain, WalkResult* warp) {
-  __shared__ float4 tiles[kBlock];
+  __shared__ float4 tiles[kBlock * Tiles];  // 32 Tiles per warp
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   const bool active = i < active_count;
   const float4 qi = pos[active ? i : 0];
@@ -44,7 +45,7 @@ __global__ void walks_kernel(CellGrid g, const uint32_t* start, const float4* po
     for_each_neighbour(g, start, pos, c, offset_of(qi), support2, [&](uint32_t j, const Vec3f&, float r2, const float4& q) {
       if (accept(j, q)) record(a, j, r2);
     });
-  for_each_neighbour_warp(g, start, pos, c, offset_of(qi), support2, active, tiles + (threadIdx.x & ~31u),
+  for_each_neighbour_warp<Tiles>(g, start, pos, c, offset_of(qi), support2, active, tiles + (threadIdx.x & ~31u) * Tiles,
                           fluid ? nullptr : fluid_cells, accept,
                           [&](uint32_t j, const Vec3f&, float r2, const float4&) { record(b, j, r2); });
   if (active) {
@@ -84,31 +85,38 @@ TEST_P(GpuWarpWalk, SameNeighboursInSameOrderAsThePlainWalk) {
   uint32_t* start = to_device(w.start);
   float4* pos = to_device(w.rel);
   uint8_t* flags = to_device(wet);
-  WalkResult *plain = nullptr, *warp = nullptr;
-  ASSERT_EQ(cudaMalloc(&plain, n * sizeof(WalkResult)), cudaSuccess);
-  ASSERT_EQ(cudaMalloc(&warp, n * sizeof(WalkResult)), cudaSuccess);
   const float support2 = float(w.support * w.support);
-  walks_kernel<<<(n + kBlock - 1) / kBlock, kBlock>>>(w.grid, start, pos, n, support2, flags, plain, warp);
-  ASSERT_EQ(cudaDeviceSynchronize(), cudaSuccess);
-  std::vector<WalkResult> a(n), b(n);
-  ASSERT_EQ(cudaMemcpy(a.data(), plain, n * sizeof(WalkResult), cudaMemcpyDeviceToHost), cudaSuccess);
-  ASSERT_EQ(cudaMemcpy(b.data(), warp, n * sizeof(WalkResult), cudaMemcpyDeviceToHost), cudaSuccess);
-  for (void* p : {static_cast<void*>(start), static_cast<void*>(pos), static_cast<void*>(flags),
-                  static_cast<void*>(plain), static_cast<void*>(warp)})
-    cudaFree(p);
-
-  size_t pairs = 0, differing = 0;
-  for (uint32_t k = 0; k < n; ++k) {
-    pairs += a[k].count;
-    const bool same = a[k].count == b[k].count && a[k].hash == b[k].hash &&
-                      std::fabs(a[k].r2_sum - b[k].r2_sum) <= 1e-5f * (a[k].r2_sum + 1e-12f);
-    differing += !same;
+  size_t pairs = 0;
+  for (int tiles : {1, 2, 4}) {
+    SCOPED_TRACE(tiles);
+    WalkResult *plain = nullptr, *warp = nullptr;
+    ASSERT_EQ(cudaMalloc(&plain, n * sizeof(WalkResult)), cudaSuccess);
+    ASSERT_EQ(cudaMalloc(&warp, n * sizeof(WalkResult)), cudaSuccess);
+    const unsigned blocks = (n + kBlock - 1) / kBlock;
+    if (tiles == 1) walks_kernel<1><<<blocks, kBlock>>>(w.grid, start, pos, n, support2, flags, plain, warp);
+    if (tiles == 2) walks_kernel<2><<<blocks, kBlock>>>(w.grid, start, pos, n, support2, flags, plain, warp);
+    if (tiles == 4) walks_kernel<4><<<blocks, kBlock>>>(w.grid, start, pos, n, support2, flags, plain, warp);
+    ASSERT_EQ(cudaDeviceSynchronize(), cudaSuccess);
+    std::vector<WalkResult> a(n), b(n);
+    ASSERT_EQ(cudaMemcpy(a.data(), plain, n * sizeof(WalkResult), cudaMemcpyDeviceToHost), cudaSuccess);
+    ASSERT_EQ(cudaMemcpy(b.data(), warp, n * sizeof(WalkResult), cudaMemcpyDeviceToHost), cudaSuccess);
+    cudaFree(plain);
+    cudaFree(warp);
+    size_t differing = 0;
+    pairs = 0;
+    for (uint32_t k = 0; k < n; ++k) {
+      pairs += a[k].count;
+      const bool same = a[k].count == b[k].count && a[k].hash == b[k].hash &&
+                        std::fabs(a[k].r2_sum - b[k].r2_sum) <= 1e-5f * (a[k].r2_sum + 1e-12f);
+      differing += !same;
+    }
+    // A pair within float rounding of the cut-off may be taken by one walk only (the two
+    // compute r^2 in different instructions); anything systematic shows in many particles.
+    EXPECT_LE(differing, pairs / 100000) << differing << " of " << n << " particles differ, " << pairs << " pairs";
   }
+  for (void* p : {static_cast<void*>(start), static_cast<void*>(pos), static_cast<void*>(flags)}) cudaFree(p);
   EXPECT_GT(pairs, size_t(5) * n);  // neighbours were found at all
   if (!w.grid.periodic[0]) EXPECT_GT(tiled_warps, size_t(n / 32 / 4)) << "the tiled path ran in too few warps";
-  // A pair within float rounding of the cut-off may be taken by one walk only (the two compute
-  // r^2 in different instructions); anything systematic shows in many particles.
-  EXPECT_LE(differing, pairs / 100000) << differing << " of " << n << " particles differ, " << pairs << " pairs";
 }
 
 INSTANTIATE_TEST_SUITE_P(Grids, GpuWarpWalk,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 
 #include "common/case_description.h"
 #include "common/error.h"
@@ -11,6 +12,7 @@
 #include "solver/backend.h"
 #include "solver/run/motion_driver.h"
 #include "solver/run/output.h"
+#include "solver/run/output_schedule.h"
 #include "solver/run/progress.h"
 
 namespace sph {
@@ -161,7 +163,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   Parameters& par = cd.parameters;
   if (opt.tmax) par.time_max = *opt.tmax;
   if (opt.tout) par.time_out = *opt.tout;
-  if (!(par.time_out > 0)) fail("TimeOut must be > 0, got ", par.time_out);
+  const OutputSchedule schedule(par.time_out, opt.tout_window);
   const BoundModel case_bmodel = bound_model(par);
   const SlipMode case_slip = par.slip_mode;
   apply_boundary_override(par, opt.boundary);
@@ -208,7 +210,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   uint64_t step = l.pf.info.step;
   uint64_t excluded_total = l.pf.info.excluded;
   int part = l.restart ? l.pf.info.part : 0;
-  const double tmax = par.time_max, tout = par.time_out;
+  const double tmax = par.time_max;
 
   if (!opt.quiet) {
     const char* dims = cd.constants.dim == 2 ? "2D" : "3D";
@@ -250,6 +252,12 @@ RunSummary run_simulation(const RunOptions& opt) {
   };
   SnapshotInfo info;
   uint64_t snapshot_step = l.restart ? step : ~uint64_t(0);
+  // A snapshot's file is written by a background thread while the run goes on (at most one at
+  // a time); waiting for it rethrows the writer's error, e.g. a full disk.
+  std::future<void> writing;
+  auto wait_writing = [&]() {
+    if (writing.valid()) writing.get();
+  };
   auto snapshot = [&]() {
     snapshot_step = step;
     collect(time);
@@ -258,7 +266,10 @@ RunSummary run_simulation(const RunOptions& opt) {
     info.time = time;
     info.step = step;
     info.excluded = excluded_total;
-    out.write_snapshot(part, info, p);
+    wait_writing();
+    writing = std::async(std::launch::async, [&out, part, info, p = std::move(p)]() mutable {
+      out.write_snapshot(part, info, std::move(p));
+    });
     uint64_t counts[kBoundModeCount];
     if (backend->boundmode_counts(counts)) out.log_boundmode(part, time, counts);
     out.flush();
@@ -273,7 +284,8 @@ RunSummary run_simulation(const RunOptions& opt) {
   const uint64_t step0 = step;
   uint64_t bm_sum[kBoundModeCount] = {}, bm_steps = 0;  // mDBC branch counts summed over the steps
   uint64_t dt_at_min = 0;  // steps whose dt was raised to DtMin
-  const double eps = 1e-9 * tout;
+  const double eps = schedule.eps();
+  double next_out = schedule.next_after(time);
   while (time < tmax - eps && (opt.max_steps == 0 || step - step0 < opt.max_steps)) {
     backend->build_neighbours();
     {
@@ -325,9 +337,10 @@ RunSummary run_simulation(const RunOptions& opt) {
     }
     out.log_step(row);
 
-    if (time >= double(part + 1) * tout - eps) {
+    if (time >= next_out - eps) {
       ++part;
       snapshot();
+      next_out = schedule.next_after(time);
     }
     progress.update(time, step, backend->size());
   }
@@ -336,6 +349,7 @@ RunSummary run_simulation(const RunOptions& opt) {
     ++part;
     snapshot();
   }
+  wait_writing();
   progress.update(time, step, backend->size(), true);
   progress.finish();
 

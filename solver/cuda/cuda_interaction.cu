@@ -14,11 +14,6 @@ namespace sph {
 namespace {
 
 constexpr int kBlock = 128;
-// Tiles of the warp walk per body flush (warp_walk.cuh); an experiment's knob until measured.
-#ifndef SPH_WALK_TILES
-#define SPH_WALK_TILES 4
-#endif
-constexpr int kWalkTiles = SPH_WALK_TILES;
 
 // Whether a variant can run laminar+SPS (so the SPS pass is compiled only where it may run).
 template <class O>
@@ -107,6 +102,20 @@ struct InteractionMinBlocks<FixedVariant<3, K, V, D, BoundModel::MdbcNew>> {
   static constexpr int value = 8;
 };
 
+// Tiles per body flush of the warp walk (warp_walk.cuh), 0 for the plain walk. Measured on the
+// H200 at 5.3 M particles (docs/PERFORMANCE.md, v10): 4 tiles take the 3D new mDBC's step from
+// 38.19 to 35.99 ms, while they slow the 3D DBC step (32.93 -> 33.49 ms; 1 tile: 38.13). A
+// heavier pair body (the new mDBC's wall velocity and mass) pays for the tile tests; DBC's does
+// not. The others keep the plain walk: unmeasured.
+template <class O>
+struct WalkTiles {
+  static constexpr int value = 0;
+};
+template <KernelType K, ViscoTreatment V, DensityDiffusion D>
+struct WalkTiles<FixedVariant<3, K, V, D, BoundModel::MdbcNew>> {
+  static constexpr int value = 4;
+};
+
 template <class O>
 __global__ void __launch_bounds__(kBlock, InteractionMinBlocks<O>::value) interaction_kernel(InteractionArgs a) {
   const PhysicsParams& p = a.p;
@@ -135,18 +144,32 @@ __global__ void __launch_bounds__(kBlock, InteractionMinBlocks<O>::value) intera
   }
   FluidAccum acc;
   BoundAccum bacc;
-  // A boundary particle takes fluid neighbours only (where it walks alone, it skips the rows of
-  // dry cells).
-  __shared__ float4 tiles[kBlock * kWalkTiles];
-  for_each_neighbour_warp<kWalkTiles>(
-      a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi), support2,
-      fluid || bound, tiles + (threadIdx.x & ~31u) * kWalkTiles, fluid ? nullptr : a.cell_has_fluid,
-      [&](uint32_t j, const float4& q) { return j != i && (fluid || type_of(q) == fluid_type); },
-      [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
-        const bool fluid_j = type_of(q) == fluid_type;
-        if (fluid) fluid_pair<O>(p, si, neighbour_data<O>(p, d, j, fluid_j, p.sps), dr, r2, acc);
-        else bound_pair<O>(p, vel, vr.w, neighbour_data<O>(p, d, j, fluid_j, false), dr, r2, bacc);
-      });
+  // A boundary particle takes fluid neighbours only, so it skips the rows of dry cells (where it
+  // walks alone).
+  const auto body = [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
+    const bool fluid_j = type_of(q) == fluid_type;
+    if (fluid) fluid_pair<O>(p, si, neighbour_data<O>(p, d, j, fluid_j, p.sps), dr, r2, acc);
+    else bound_pair<O>(p, vel, vr.w, neighbour_data<O>(p, d, j, fluid_j, false), dr, r2, bacc);
+  };
+  const Vec3f oi = offset_of(qi);
+  const CellCoord ci = cell_coord_of_index(a.grid, cell_index_of(qi));
+  const uint8_t* fluid_cells = fluid ? nullptr : a.cell_has_fluid;
+  if constexpr (WalkTiles<O>::value == 0) {
+    if (fluid || bound)
+      for_each_neighbour(
+          a.grid, a.cell_start, d.pos, ci, oi, support2,
+          [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
+            if (j != i && (fluid || type_of(q) == fluid_type)) body(j, dr, r2, q);
+          },
+          fluid_cells);
+  } else {
+    constexpr int kTiles = WalkTiles<O>::value;
+    __shared__ float4 tiles[kBlock * kTiles];
+    for_each_neighbour_warp<kTiles>(
+        a.grid, a.cell_start, d.pos, ci, oi, support2, fluid || bound, tiles + (threadIdx.x & ~31u) * kTiles,
+        fluid_cells, [&](uint32_t j, const float4& q) { return j != i && (fluid || type_of(q) == fluid_type); },
+        body);
+  }
   float ace2 = 0, vel2 = 0, visc = 0;
   if (fluid) {
     d.acedrho[i] = make_float4(acc.acc.x, acc.acc.y, acc.acc.z, fluid_drho<O>(p, acc));

@@ -107,16 +107,18 @@ inline BuiltCase rocking_tank_with_exclusions_case() {
   return bc;
 }
 
-// mDBC walls for a case built by build_tank with an open box tank [0, length] x [0, ...):
-// every wall particle's normal points to the closest point of the tank's inner box (floor
-// z = 0, walls x = 0 and x = length), as gencase makes them.
-inline BuiltCase with_box_mdbc_normals(BuiltCase bc, double length, SlipMode slip) {
+// mDBC walls for a case built by build_tank with an open box tank [0, length] x [0, width] x
+// [0, ...) (width 0 in 2D): every wall particle's normal points to the closest point of the
+// tank's inner box (floor z = 0, walls x = 0 and x = length, in 3D y = 0 and y = width), as
+// gencase makes them.
+inline BuiltCase with_box_mdbc_normals(BuiltCase bc, double length, SlipMode slip, double width = 0) {
   ParticleArrays& p = bc.particles;
   p.normal.assign(p.size(), Vec3f{});
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] == uint8_t(ParticleType::Fluid)) continue;
     const Vec3d& x = p.pos[i];
-    const Vec3d closest{std::fmin(std::fmax(x.x, 0.0), length), 0.0, std::fmax(x.z, 0.0)};
+    const Vec3d closest{std::fmin(std::fmax(x.x, 0.0), length), std::fmin(std::fmax(x.y, 0.0), width),
+                        std::fmax(x.z, 0.0)};
     p.normal[i] = Vec3f(closest - x);
   }
   bc.cd.has_normals = true;

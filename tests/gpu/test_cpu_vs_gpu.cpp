@@ -1,5 +1,6 @@
 // CPU and CUDA backends give the same particle fields after 200 steps (issue 3), on the
-// still-water tank, the 2D dam break, a 3D dam break (the two fixed variants), a periodic
+// still-water tank, the 2D dam break, a 3D dam break (the two fixed variants; with new mDBC
+// walls, the warp-walk variant), a periodic
 // Verlet/cubic-spline/laminar/Molteni channel (the generic path), the tank with original and
 // new mDBC walls, and a rocking tank (moving walls) with excluded particles. Skips without a
 // GPU.
@@ -85,6 +86,11 @@ TEST(CpuVsGpu, StillWaterOriginalMdbc) {
 }
 TEST(CpuVsGpu, StillWaterNewMdbcNoSlip) {
   expect_same_fields("still water, new mDBC no-slip", still_water_mdbc_case(SlipMode::NoSlip));
+}
+// The 3D new-mDBC variant walks its neighbours warp by warp (solver/cuda/warp_walk.cuh).
+TEST(CpuVsGpu, DamBreak3DNewMdbcNoSlip) {
+  expect_same_fields("dam break 3D, new mDBC no-slip",
+                     with_box_mdbc_normals(dam_break_3d_case(), 0.3, SlipMode::NoSlip, 0.1));
 }
 // The Poiseuille channel of the mDBC checks (periodic, laminar, body force), new mDBC with
 // no-slip and free-slip walls: the mirrored tangential velocity on both backends.

@@ -83,6 +83,9 @@ CudaBackend::CudaBackend() {
   // A blocking stream: it orders itself after the legacy default stream (cudaMemcpy/cudaMemset).
   cuda_check(cudaStreamCreate(&stream_), "cudaStreamCreate");
   cuda_check(cudaMallocHost(&host_scalars_, sizeof(DeviceScalars)), "cudaMallocHost");
+  cuda_check(cudaMallocHost(&host_counts_, kBoundModeCount * sizeof(uint32_t)), "cudaMallocHost");
+  std::fill(host_counts_, host_counts_ + kBoundModeCount, 0u);
+  cuda_check(cudaEventCreateWithFlags(&counts_ready_, cudaEventDisableTiming), "cudaEventCreate");
   for (int k = 0; k < kEventPool; ++k) {
     cudaEvent_t e;
     cuda_check(cudaEventCreate(&e), "cudaEventCreate");
@@ -100,6 +103,8 @@ CudaBackend::~CudaBackend() {
   }
   for (cudaEvent_t e : free_events_) cudaEventDestroy(e);
   if (host_scalars_) cudaFreeHost(host_scalars_);
+  if (host_counts_) cudaFreeHost(host_counts_);
+  if (counts_ready_) cudaEventDestroy(counts_ready_);
   if (stream_) cudaStreamDestroy(stream_);
 }
 
@@ -160,6 +165,7 @@ IntegrationArgs CudaBackend::integration_args() const {
 }
 
 void CudaBackend::upload(const ParticleArrays& p) {
+  flagged_at_tail_ = false;
   const size_t n = p.size();
   if (n >= (size_t(1) << kCellIndexBits))  // indices travel with 2 bits of type (neighbour_walk.cuh)
     fail("the GPU backend holds at most 2^", kCellIndexBits, " - 1 particles, the case has ", n);
@@ -179,20 +185,29 @@ void CudaBackend::upload(const ParticleArrays& p) {
   upload_vector(velrho_, vr);
   upload_vector(pos_pre_, pos);
   upload_vector(velrho_pre_, vr_pre);
-  if (p.normal.size() == n) upload_vector(normal_, p.normal);
-  else normal_.release();
+  // Normals never change on the device, and only boundary particles have them: they are kept in
+  // the order of bound_list_ (slot t: particle bound_list_[t], renumbered after every sort),
+  // which the correction walks, so they are never permuted.
+  has_normals_ = p.normal.size() == n;
   const BoundModel bound = setup_.physics.bound;
-  if (bound != BoundModel::DBC) {
-    if (normal_.empty())
-      fail("mDBC (Boundary=2) needs boundary normals, and the particles have none (run gencase with Boundary=2)");
-    upload_vector(boundmode_, p.boundmode.size() == n ? p.boundmode : std::vector<uint8_t>(n, kBoundModeDbc));
-    upload_vector(bound_list_, boundary_list_by_ghost_cell(grid_, p));
-    bound_count_ = uint32_t(bound_list_.bytes() / sizeof(uint32_t));
+  if (bound != BoundModel::DBC && !has_normals_)
+    fail("mDBC (Boundary=2) needs boundary normals, and the particles have none (run gencase with Boundary=2)");
+  if (has_normals_) {
+    const std::vector<uint32_t> list = boundary_list_by_ghost_cell(grid_, p);
+    std::vector<Vec3f> normals(list.size());
+    for (size_t t = 0; t < list.size(); ++t) normals[t] = p.normal[list[t]];
+    upload_vector(bound_list_, list);
+    upload_vector(normal_, normals);
+    bound_count_ = uint32_t(list.size());
   } else {
-    boundmode_.release();
     bound_list_.release();
+    normal_.release();
     bound_count_ = 0;
   }
+  if (bound != BoundModel::DBC)
+    upload_vector(boundmode_, p.boundmode.size() == n ? p.boundmode : std::vector<uint8_t>(n, kBoundModeDbc));
+  else
+    boundmode_.release();
   if (bound == BoundModel::MdbcNew) {
     std::vector<float4> vv(n);
     for (size_t i = 0; i < n; ++i) {
@@ -213,12 +228,11 @@ void CudaBackend::upload(const ParticleArrays& p) {
   } else {
     tau_.release();
   }
-  sort_.allocate(n * 16);
   order_.allocate(n * 4);
   size_t bytes_cells = 0, bytes_flags = 0;
   for (int pass = 0; pass < 2; ++pass) {
     size_t& bytes = pass == 0 ? bytes_cells : bytes_flags;
-    uint32_t* k = sort_.as<uint32_t>();
+    uint32_t* k = sort_keys();
     cub::DoubleBuffer<uint32_t> keys(k, k + n), values(k + 2 * n, k + 3 * n);
     cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, bytes, keys, values, int(n), 0, pass == 0 ? cell_bits_ : 1,
                                                stream_),
@@ -242,14 +256,21 @@ void CudaBackend::download(ParticleArrays& p) {
   const auto vr = download_range<float4>(velrho_, 0, n, stream_);
   const bool verlet = setup_.algorithm == StepAlgorithm::Verlet;
   const auto vr_pre = verlet ? download_range<float4>(velrho_pre_, 0, n, stream_) : std::vector<float4>{};
-  const auto normal = normal_.empty() ? std::vector<Vec3f>{} : download_range<Vec3f>(normal_, 0, n, stream_);
+  const auto normal_by_slot = has_normals_ ? download_range<Vec3f>(normal_, 0, bound_count_, stream_) : std::vector<Vec3f>{};
+  const auto list = has_normals_ ? download_range<uint32_t>(bound_list_, 0, bound_count_, stream_) : std::vector<uint32_t>{};
   const auto boundmode = boundmode_.empty() ? std::vector<uint8_t>{} : download_range<uint8_t>(boundmode_, 0, n, stream_);
   cuda_check(cudaStreamSynchronize(stream_), "download");
+  std::vector<Vec3f> normal;
+  if (has_normals_) {
+    normal.assign(n, Vec3f{});  // fluid particles: none
+    for (size_t t = 0; t < list.size(); ++t)
+      if (list[t] < n) normal[list[t]] = normal_by_slot[t];
+  }
 
   size_t count = 0;
   for (uint8_t e : excl) count += e == kExclNone;
   p = ParticleArrays{};
-  p.resize(count, !normal.empty());
+  p.resize(count, has_normals_);
   p.press.resize(count);
   if (!boundmode.empty()) p.boundmode.resize(count);
   if (verlet) {
@@ -266,7 +287,7 @@ void CudaBackend::download(ParticleArrays& p) {
     p.type[k] = type[i];
     p.mk[k] = mk[i];
     p.press[k] = tait_pressure(setup_.physics.eos, vr[i].w);
-    if (!normal.empty()) p.normal[k] = normal[i];
+    if (has_normals_) p.normal[k] = normal[i];
     if (!boundmode.empty()) p.boundmode[k] = boundmode[i];
     if (verlet) {
       p.vel_prev[k] = Vec3f{vr_pre[i].x, vr_pre[i].y, vr_pre[i].z};
@@ -278,7 +299,8 @@ void CudaBackend::download(ParticleArrays& p) {
 }
 
 void CudaBackend::sort_and_permute(int end_bit, bool with_cell_starts) {
-  uint32_t* k = sort_.as<uint32_t>();
+  flagged_at_tail_ = false;
+  uint32_t* k = sort_keys();
   launch_iota(k + 2 * size_t(n_), n_, stream_);
   cub::DoubleBuffer<uint32_t> keys(k, k + n_), values(k + 2 * size_t(n_), k + 3 * size_t(n_));
   size_t bytes = sort_temp_.bytes();
@@ -288,7 +310,7 @@ void CudaBackend::sort_and_permute(int end_bit, bool with_cell_starts) {
              "cudaMemcpyAsync");
   if (with_cell_starts)
     launch_cell_starts(keys.Current(), n_, uint32_t(grid_.cell_count() + 1), cell_start_.as<uint32_t>(), stream_);
-  // From here on sort_ is free: the scratch of the reorder.
+  // From here on the keys and values are dead: acedrho_'s block is the scratch of the reorder.
   permute_via_scratch(id_, 4);
   permute_via_scratch(mk_, 2);
   permute_via_scratch(type_, 1);
@@ -297,20 +319,20 @@ void CudaBackend::sort_and_permute(int end_bit, bool with_cell_starts) {
   permute_via_scratch(velrho_, 16);
   permute_via_scratch(pos_pre_, 16);
   permute_via_scratch(velrho_pre_, 16);
-  permute_via_scratch(normal_, 12);
   permute_via_scratch(boundmode_, 1);
   permute_via_scratch(vel_visc_, 16);
   // acedrho and tau are recomputed by the next interaction before anything reads them.
-  launch_renumber(bound_list_.as<uint32_t>(), bound_count_, order_.as<uint32_t>(), n_, sort_.as<uint32_t>(), stream_);
+  launch_renumber(bound_list_.as<uint32_t>(), bound_count_, order_.as<uint32_t>(), n_, acedrho_.as<uint32_t>(),
+                  stream_);
 }
 
 void CudaBackend::permute_via_scratch(DeviceBlock& a, size_t elem) {
   if (a.empty()) return;
-  launch_gather(a.as<void>(), sort_.as<void>(), elem, order_.as<uint32_t>(), n_, stream_);
-  if (elem == 16 && a.bytes() == sort_.bytes()) {
-    a.swap(sort_);
+  launch_gather(a.as<void>(), acedrho_.as<void>(), elem, order_.as<uint32_t>(), n_, stream_);
+  if (elem == 16 && a.bytes() == acedrho_.bytes()) {
+    a.swap(acedrho_);
   } else {
-    cuda_check(cudaMemcpyAsync(a.as<void>(), sort_.as<void>(), size_t(n_) * elem, cudaMemcpyDeviceToDevice, stream_),
+    cuda_check(cudaMemcpyAsync(a.as<void>(), acedrho_.as<void>(), size_t(n_) * elem, cudaMemcpyDeviceToDevice, stream_),
                "cudaMemcpyAsync");
   }
 }
@@ -345,15 +367,18 @@ void CudaBackend::boundary_correction(Stage stage, const MotionStep* motions, in
   launch_mdbc(a, m, motion_of_mk_.as<int>(), mk_count_, bound_list_.as<uint32_t>(), bound_count_,
               mdbc_counts_.as<uint32_t>(), stream_);
   time_end();
+  // The counts go to pinned memory behind the correction, so that boundmode_counts() waits for
+  // the correction only, not for the stage's interaction queued after it.
+  cuda_check(cudaMemcpyAsync(host_counts_, mdbc_counts_.as<void>(), kBoundModeCount * sizeof(uint32_t),
+                             cudaMemcpyDeviceToHost, stream_),
+             "cudaMemcpyAsync");
+  cuda_check(cudaEventRecord(counts_ready_, stream_), "cudaEventRecord");
 }
 
 bool CudaBackend::boundmode_counts(uint64_t (&counts)[kBoundModeCount]) const {
   if (setup_.physics.bound == BoundModel::DBC) return false;
-  uint32_t c[kBoundModeCount];
-  cuda_check(cudaMemcpyAsync(c, mdbc_counts_.as<void>(), sizeof c, cudaMemcpyDeviceToHost, stream_),
-             "cudaMemcpyAsync");
-  cuda_check(cudaStreamSynchronize(stream_), "boundmode_counts");
-  for (int k = 0; k < kBoundModeCount; ++k) counts[k] = c[k];
+  cuda_check(cudaEventSynchronize(counts_ready_), "boundmode_counts");
+  for (int k = 0; k < kBoundModeCount; ++k) counts[k] = host_counts_[k];
   return true;
 }
 
@@ -390,6 +415,8 @@ InteractionResult CudaBackend::interact() {
   r.reductions.max_vel = std::sqrt(double(float_of(s.max_vel2)));
   r.reductions.max_visc = double(float_of(s.max_visc));
   r.flagged = n_ > 0 ? n_ - s.active : 0;
+  active_ = n_ > 0 ? s.active : 0;
+  flagged_at_tail_ = true;
   return r;
 }
 
@@ -404,6 +431,7 @@ void CudaBackend::move_boundaries(const MotionStep* motions, int motion_count) {
 }
 
 void CudaBackend::symplectic_predictor(double dt, const MotionStep* motions, int motion_count) {
+  flagged_at_tail_ = false;
   time_begin(Pass::Integration);
   launch_symplectic_predictor(integration_args(), dt, stream_);
   move_boundaries(motions, motion_count);
@@ -412,6 +440,7 @@ void CudaBackend::symplectic_predictor(double dt, const MotionStep* motions, int
 }
 
 void CudaBackend::symplectic_corrector(double dt, const MotionStep* motions, int motion_count) {
+  flagged_at_tail_ = false;
   if (setup_.physics.shifting.mode != ShiftMode::None) {  // cuda_shifting.cu: adds the shift to x^n
     time_begin(Pass::Shifting);
     launch_shifting(ShiftingArgs{setup_.physics, grid_, view(), cell_start_.as<uint32_t>()}, dt, stream_);
@@ -424,6 +453,7 @@ void CudaBackend::symplectic_corrector(double dt, const MotionStep* motions, int
 }
 
 void CudaBackend::verlet_update(double dt, bool euler, const MotionStep* motions, int motion_count) {
+  flagged_at_tail_ = false;
   time_begin(Pass::Integration);
   launch_verlet(integration_args(), dt, euler, stream_);
   move_boundaries(motions, motion_count);
@@ -432,21 +462,28 @@ void CudaBackend::verlet_update(double dt, bool euler, const MotionStep* motions
 
 uint64_t CudaBackend::collect_excluded(std::vector<ExcludedParticle>& out) {
   const auto t0 = std::chrono::steady_clock::now();
-  DeviceScalars* dev = scalars_.as<DeviceScalars>();
-  cuda_check(cudaMemsetAsync(dev, 0, sizeof(DeviceScalars), stream_), "cudaMemsetAsync");
-  launch_exclusion_keys(view(), sort_keys(), dev, stream_);
-  cuda_check(cudaMemcpyAsync(host_scalars_, dev, sizeof(DeviceScalars), cudaMemcpyDeviceToHost, stream_),
-             "cudaMemcpyAsync");
-  cuda_check(cudaStreamSynchronize(stream_), "collect_excluded");
-  drain_timings();
-  const uint32_t f = host_scalars_->flagged;
+  uint32_t f = 0;
+  if (flagged_at_tail_) {
+    // Right after an interaction: the flagged particles are the sort's flagged bucket, already
+    // last and in order, and acedrho is live (the integrator reads it): nothing moves.
+    f = n_ - active_;
+  } else {
+    // Anywhere else acedrho is dead, so its block may hold the partition's keys.
+    DeviceScalars* dev = scalars_.as<DeviceScalars>();
+    cuda_check(cudaMemsetAsync(dev, 0, sizeof(DeviceScalars), stream_), "cudaMemsetAsync");
+    launch_exclusion_keys(view(), sort_keys(), dev, stream_);
+    cuda_check(cudaMemcpyAsync(host_scalars_, dev, sizeof(DeviceScalars), cudaMemcpyDeviceToHost, stream_),
+               "cudaMemcpyAsync");
+    cuda_check(cudaStreamSynchronize(stream_), "collect_excluded");
+    drain_timings();
+    f = host_scalars_->flagged;
+    // Stable partition (1-bit radix sort): kept particles first in their order, flagged last.
+    if (f > 0) sort_and_permute(1, false);
+  }
   if (f == 0) {
     timings_.transfer += seconds_since(t0);
     return 0;
   }
-  // Stable partition (1-bit radix sort): kept particles first in their order, flagged last.
-  sort_and_permute(1, false);
-  permute_via_scratch(acedrho_, 16);
   const size_t first = n_ - f;
   const auto id = download_range<uint32_t>(id_, first, f, stream_);
   const auto mk = download_range<uint16_t>(mk_, first, f, stream_);
@@ -465,6 +502,7 @@ uint64_t CudaBackend::collect_excluded(std::vector<ExcludedParticle>& out) {
     out.push_back(e);
   }
   n_ -= f;
+  active_ = n_;
   timings_.transfer += seconds_since(t0);
   return f;
 }
@@ -506,7 +544,7 @@ BackendTimings CudaBackend::timings() const { return timings_; }
 size_t CudaBackend::device_bytes() const {
   size_t b = 0;
   for (const DeviceBlock* d : {&id_, &mk_, &type_, &excl_, &pos_, &velrho_, &pos_pre_, &velrho_pre_, &acedrho_,
-                               &normal_, &tau_, &sort_, &order_, &sort_temp_, &cell_start_, &cell_has_fluid_, &motion_of_mk_, &scalars_,
+                               &normal_, &tau_, &order_, &sort_temp_, &cell_start_, &cell_has_fluid_, &motion_of_mk_, &scalars_,
                                &boundmode_, &vel_visc_, &mdbc_counts_, &bound_list_})
     b += d->bytes();
   return b;

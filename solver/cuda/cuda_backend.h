@@ -63,9 +63,14 @@ class CudaBackend final : public Backend {
   DeviceParticles view() const;
   IntegrationArgs integration_args() const;
   // Sorts the keys in sort_keys() (end_bit bits), then (with_cell_starts) computes the cell
-  // starts, then reorders every particle array by the sorted order.
+  // starts, then reorders every particle array by the sorted order. Its 16 bytes a particle of
+  // keys and values (each double-buffered for CUB), and after the sort the scratch of the
+  // reorder, are acedrho_'s block: acedrho is dead whenever particles are sorted (the next
+  // interaction rewrites it before anything reads it; collect_excluded right after an
+  // interaction does not sort, see there). A 16-byte array is gathered into the scratch and the
+  // two blocks swap; a smaller one is gathered and copied back.
   void sort_and_permute(int end_bit, bool with_cell_starts);
-  uint32_t* sort_keys() const { return sort_.as<uint32_t>(); }
+  uint32_t* sort_keys() const { return acedrho_.as<uint32_t>(); }
   void permute_via_scratch(DeviceBlock& a, size_t elem);
   void move_boundaries(const MotionStep* motions, int motion_count);
 
@@ -79,18 +84,25 @@ class CudaBackend final : public Backend {
   // Particle arrays (see DeviceParticles).
   DeviceBlock id_, mk_, type_, excl_, pos_, velrho_, pos_pre_, velrho_pre_, acedrho_, normal_, tau_, boundmode_,
       vel_visc_;
-  // The sort's 16 bytes per particle (keys and values, each double-buffered for CUB), reused
-  // after the sort as the scratch of the reorder: a 16-byte array is gathered into it and the
-  // two blocks swap; a smaller one is gathered and copied back. order_: the sorted order.
-  DeviceBlock sort_, order_, sort_temp_;
+  // order_: the sorted order; sort_temp_: CUB's temporary storage.
+  DeviceBlock order_, sort_temp_;
   DeviceBlock cell_start_, cell_has_fluid_, motion_of_mk_, scalars_, mdbc_counts_;
-  // mDBC: the current indices of the boundary particles, in the order of their ghost nodes'
-  // cells at upload (renumbered after every sort); the correction runs one thread each.
+  // Where the case has normals: the current indices of the boundary particles, in the order of
+  // their ghost nodes' cells at upload (renumbered after every sort); the mDBC correction runs
+  // one thread each. normal_ holds their normals in this order.
   DeviceBlock bound_list_;
   uint32_t bound_count_ = 0;
+  bool has_normals_ = false;
   DeviceScalars* host_scalars_ = nullptr;  // pinned
+  uint32_t* host_counts_ = nullptr;         // pinned: the last correction's BoundMode counts
+  cudaEvent_t counts_ready_ = nullptr;      // recorded behind their copy
   int mk_count_ = 0;
   bool corrector_stage_next_ = false;  // set by the predictor: the next interact() need not sync
+  // Set by a synced interact(): the flagged particles are exactly [active_, n_), the sort's
+  // flagged bucket (nothing flags particles between a sort and the interaction); cleared by
+  // anything that may flag or move particles.
+  bool flagged_at_tail_ = false;
+  uint32_t active_ = 0;
 
   std::vector<PendingTiming> pending_;
   std::vector<cudaEvent_t> free_events_;

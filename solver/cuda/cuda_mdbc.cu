@@ -31,7 +31,7 @@ __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionB
   const uint32_t i = t < bound_count ? bound_list[t] : ~0u;
   const uint8_t fluid = uint8_t(ParticleType::Fluid);
   const bool bound = i < a.cell_start[grid.cell_count()] && d.type[i] != fluid;
-  const float3 n3 = bound ? d.normal[i] : make_float3(0.f, 0.f, 0.f);
+  const float3 n3 = bound ? d.normal[t] : make_float3(0.f, 0.f, 0.f);  // normals are in list order
   const Vec3f nb(n3.x, n3.y, n3.z);
   const bool corrected = bound && !(nb.x == 0.f && nb.y == 0.f && nb.z == 0.f);
   // The ghost node x_g = x_b + 2 n_b, wrapped into the period, in its own cell.

@@ -30,7 +30,7 @@ struct DeviceParticles {
   float4* pos_pre = nullptr;     // Symplectic: x^n (relative to the cell in its own w)
   float4* velrho_pre = nullptr;  // Symplectic: (v, rho)^n; Verlet: (v, rho)^{n-1}
   float4* acedrho = nullptr;     // dv/dt without gravity (xyz), drho/dt (w)
-  float3* normal = nullptr;      // mDBC normals, null when the case has none
+  float3* normal = nullptr;      // normals by bound-list slot (not particle index), null when the case has none
   uint8_t* boundmode = nullptr;  // mDBC: BoundMode code of boundary particles; null for DBC
   float4* vel_visc = nullptr;    // new mDBC, boundary particles: the velocity of the viscous term
                                  // (xyz) and the mass a neighbour sees (w: 0 when off); else null

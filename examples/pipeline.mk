@@ -7,9 +7,11 @@
 #   THREADS=N     CPU threads (default: all) WORK=DIR        output folder (default out)
 #   TOUT_WINDOW=T0,T1,DT   also a snapshot every DT s from T0 to T1 (solve --tout-window)
 #   DEF=FILE      the case definition gencase reads (default CASE_Def.xml)
+#   PY=...        python for the checks (default: /usr/bin/python3, or python3 on PATH where only
+#                 that one imports numpy, as on the GPU machine)
 ROOT     := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
 BIN      ?= $(ROOT)/build/bin
-PY       ?= /usr/bin/python3
+PY       ?= $(or $(firstword $(foreach p,/usr/bin/python3 python3,$(shell $(p) -c 'import numpy' 2>/dev/null && echo $(p)))),/usr/bin/python3)
 BOUNDARY ?=
 DEVICE   ?= cpu
 THREADS  ?=

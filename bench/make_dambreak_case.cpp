@@ -19,6 +19,7 @@
 #include <fstream>
 
 #include "common/error.h"
+#include "cluster_stats.h"
 #include "neighbour_stats.h"
 #include "warp_stats.h"
 #include "tank_builder.h"
@@ -101,7 +102,7 @@ Vec3f wall_normal(const Vec3d& x, double length, double width, const Box& ob, do
 int main(int argc, char** argv) {
   double dp = 0.01, coefh = 1.0, coefsound = 20;
   int layers = 3;
-  bool stats = true, warp_stats = false;
+  bool stats = true, warp_stats = false, cluster_stats = false;
   std::string out;
   CLI::App app{"make_dambreak_case: SPHERIC Test 2 dam break (tank 3.22 x 1 x 1 m, column 1.228 x 1 x 0.55 m, box\n"
                "obstacle) on the dp lattice; writes OUTDIR/dbc and OUTDIR/mdbc (new mDBC, SlipMode 2) and\n"
@@ -117,6 +118,8 @@ int main(int argc, char** argv) {
   app.add_flag("--warp-stats", warp_stats,
                "also count the DBC pass's pair-body runs per warp, plain and tiled walk (bench/warp_stats.h; "
                "about as long again as the neighbour count)");
+  app.add_flag("--cluster-stats", cluster_stats,
+               "also count the DBC pass as cluster pairs of 8 x 4 particles (bench/cluster_stats.h)");
   CLI11_PARSE(app, argc, argv);
   try {
     sph::test::TankSpec s;
@@ -179,6 +182,11 @@ int main(int argc, char** argv) {
       const sph::bench::WarpStats ws = sph::bench::count_warp_bodies(bc.cd, p);
       sph::bench::write_warp_stats(st, ws);
       sph::bench::write_warp_stats(std::cout, ws);
+    }
+    if (cluster_stats) {
+      const sph::bench::ClusterStats cs = sph::bench::count_cluster_pairs(bc.cd, p);
+      sph::bench::write_cluster_stats(st, cs);
+      sph::bench::write_cluster_stats(std::cout, cs);
     }
     if (!st) sph::fail(out, "/stats.txt: write failed");
   } catch (const sph::Error& e) {

@@ -4,25 +4,15 @@
 #include <limits>
 #include <vector>
 
-#include "common/error.h"
-#include "solver/cpu/cell_list.h"
+#include "sorted_layout.h"
 
 namespace sph::bench {
 
 namespace {
 
-struct Layout {
-  CellGrid grid;
-  CellList cells;
-  std::vector<Vec3d> pos;     // sorted
-  std::vector<uint8_t> fluid;  // sorted
-  std::vector<int> cell;       // sorted
-  double support2 = 0;
-};
+using Layout = SortedLayout;
 
-bool accepts(const Layout& L, uint32_t i, uint32_t j, const Vec3d& dr) {
-  return j != i && norm2(dr) < L.support2 && (L.fluid[i] || L.fluid[j]);
-}
+bool accepts(const Layout& L, uint32_t i, uint32_t j, const Vec3d& dr) { return dbc_pass_accepts(L, i, j, dr); }
 
 // Lanes [k0, k1) that share cell c walk its stencil in step: returns the body runs (candidates
 // some lane accepts), adds the lanes' tests and accepted pairs.
@@ -100,24 +90,8 @@ uint64_t tiled_warp(const Layout& L, uint32_t k0, uint32_t k1, uint64_t& tests, 
 }  // namespace
 
 WarpStats count_warp_bodies(const CaseDescription& cd, const ParticleArrays& p) {
-  const Parameters& par = cd.parameters;
-  const double support = 2 * cd.constants.h;
-  bool ok = true;
-  Layout L;
-  L.grid = make_cell_grid(par.domain_min, par.domain_max, support, cd.constants.dim, par.periodic_x, par.periodic_y, ok);
-  if (!ok) fail("count_warp_bodies: a periodic axis shorter than 3 kernel supports");
-  L.support2 = support * support;
-  L.cells.build(L.grid, p.pos.data(), nullptr, p.size());
-  const size_t n = L.cells.active_count();
-  L.pos.resize(n);
-  L.fluid.resize(n);
-  L.cell.resize(n);
-  for (size_t k = 0; k < n; ++k) {
-    const uint32_t o = L.cells.order()[k];
-    L.pos[k] = p.pos[o];
-    L.fluid[k] = p.type[o] == uint8_t(ParticleType::Fluid);
-    L.cell[k] = L.grid.cell_of(L.pos[k]);
-  }
+  const Layout L = sorted_layout(cd, p, "count_warp_bodies");
+  const size_t n = L.pos.size();
   uint64_t warps = 0, one_row = 0, pairs = 0, plain = 0, tiled = 0, tiled4 = 0, compacted = 0, tp = 0, tt = 0;
   const long long nw = (long long)((n + 31) / 32);
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : warps, one_row, pairs, plain, tiled, tiled4, compacted, tp, tt)

@@ -84,40 +84,31 @@ __device__ __forceinline__ void reduce_max3(uint32_t a, uint32_t b, uint32_t c, 
 // A non-negative float as orderable bits; NaN counts as 0 (the CPU's fmax ignores NaN too).
 __device__ __forceinline__ uint32_t max_bits(float v) { return v > 0.f ? __float_as_uint(v) : 0u; }
 
-// Blocks a multiprocessor must fit (so registers <= 65536 / (blocks x kBlock)), measured on the
-// H100 at 5.3 M particles (docs/PERFORMANCE.md): 8 (64 registers) for the 3D DBC variant (2 bytes
-// of spills; the step 35.64 -> 33.03 ms, v6) and the 3D new-mDBC variants (40 bytes of spills;
-// 47.13 -> 40.90 ms, where 6 blocks, 76 registers, gave 44.07; v7). The others keep the
-// compiler's choice: unmeasured.
+// Per-variant tuning of the interaction kernel, measured at 5.3 M particles (docs/PERFORMANCE.md);
+// the other variants keep the defaults (unmeasured).
+// - min_blocks: blocks a multiprocessor must fit (so registers <= 65536 / (blocks x kBlock)). On
+//   the H100: 8 (64 registers) for the 3D DBC variant (2 bytes of spills; the step 35.64 -> 33.03
+//   ms, v6) and the 3D new-mDBC variant (40 bytes of spills; 47.13 -> 40.90 ms, where 6 blocks,
+//   76 registers, gave 44.07; v7).
+// - walk_tiles: tiles per body flush of the warp walk (warp_walk.cuh), 0 for the plain walk. On
+//   the H200 (v10): 4 tiles take the 3D new mDBC's step from 38.19 to 35.99 ms, while they slow
+//   the 3D DBC step (32.93 -> 33.49 ms; 1 tile: 38.13). A heavier pair body (the new mDBC's wall
+//   velocity and mass) pays for the tile tests; DBC's does not.
 template <class O>
-struct InteractionMinBlocks {
-  static constexpr int value = 1;
+struct InteractionTuning {
+  static constexpr int min_blocks = 1, walk_tiles = 0;
 };
 template <KernelType K, ViscoTreatment V, DensityDiffusion D>
-struct InteractionMinBlocks<FixedVariant<3, K, V, D, BoundModel::DBC>> {
-  static constexpr int value = 8;
+struct InteractionTuning<FixedVariant<3, K, V, D, BoundModel::DBC>> {
+  static constexpr int min_blocks = 8, walk_tiles = 0;
 };
 template <KernelType K, ViscoTreatment V, DensityDiffusion D>
-struct InteractionMinBlocks<FixedVariant<3, K, V, D, BoundModel::MdbcNew>> {
-  static constexpr int value = 8;
-};
-
-// Tiles per body flush of the warp walk (warp_walk.cuh), 0 for the plain walk. Measured on the
-// H200 at 5.3 M particles (docs/PERFORMANCE.md, v10): 4 tiles take the 3D new mDBC's step from
-// 38.19 to 35.99 ms, while they slow the 3D DBC step (32.93 -> 33.49 ms; 1 tile: 38.13). A
-// heavier pair body (the new mDBC's wall velocity and mass) pays for the tile tests; DBC's does
-// not. The others keep the plain walk: unmeasured.
-template <class O>
-struct WalkTiles {
-  static constexpr int value = 0;
-};
-template <KernelType K, ViscoTreatment V, DensityDiffusion D>
-struct WalkTiles<FixedVariant<3, K, V, D, BoundModel::MdbcNew>> {
-  static constexpr int value = 4;
+struct InteractionTuning<FixedVariant<3, K, V, D, BoundModel::MdbcNew>> {
+  static constexpr int min_blocks = 8, walk_tiles = 4;
 };
 
 template <class O>
-__global__ void __launch_bounds__(kBlock, InteractionMinBlocks<O>::value) interaction_kernel(InteractionArgs a) {
+__global__ void __launch_bounds__(kBlock, InteractionTuning<O>::min_blocks) interaction_kernel(InteractionArgs a) {
   const PhysicsParams& p = a.p;
   const DeviceParticles& d = a.d;
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
@@ -154,7 +145,7 @@ __global__ void __launch_bounds__(kBlock, InteractionMinBlocks<O>::value) intera
   const Vec3f oi = offset_of(qi);
   const CellCoord ci = cell_coord_of_index(a.grid, cell_index_of(qi));
   const uint8_t* fluid_cells = fluid ? nullptr : a.cell_has_fluid;
-  if constexpr (WalkTiles<O>::value == 0) {
+  if constexpr (InteractionTuning<O>::walk_tiles == 0) {
     if (fluid || bound)
       for_each_neighbour(
           a.grid, a.cell_start, d.pos, ci, oi, support2,
@@ -163,7 +154,7 @@ __global__ void __launch_bounds__(kBlock, InteractionMinBlocks<O>::value) intera
           },
           fluid_cells);
   } else {
-    constexpr int kTiles = WalkTiles<O>::value;
+    constexpr int kTiles = InteractionTuning<O>::walk_tiles;
     __shared__ float4 tiles[kBlock * kTiles];
     for_each_neighbour_warp<kTiles>(
         a.grid, a.cell_start, d.pos, ci, oi, support2, fluid || bound, tiles + (threadIdx.x & ~31u) * kTiles,

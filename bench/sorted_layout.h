@@ -1,0 +1,31 @@
+#pragma once
+// The particles of a case in the cell-sorted order the GPU interaction walks (host), for the
+// schedule counts of bench/warp_stats.h and bench/cluster_stats.h.
+#include <cstdint>
+#include <vector>
+
+#include "common/case_description.h"
+#include "common/particle_file.h"
+#include "solver/cpu/cell_list.h"
+
+namespace sph::bench {
+
+struct SortedLayout {
+  CellGrid grid;
+  CellList cells;
+  std::vector<Vec3d> pos;      // sorted
+  std::vector<uint8_t> fluid;  // sorted
+  std::vector<int> cell;       // sorted
+  double support2 = 0;
+};
+
+// Cells of 2h over the case's domain; `who` names the caller in the error for a periodic axis
+// shorter than 3 kernel supports.
+SortedLayout sorted_layout(const CaseDescription& cd, const ParticleArrays& p, const char* who);
+
+// The DBC pass's pairs: j != i within 2h, a boundary i with fluid j only.
+inline bool dbc_pass_accepts(const SortedLayout& L, uint32_t i, uint32_t j, const Vec3d& dr) {
+  return j != i && norm2(dr) < L.support2 && (L.fluid[i] || L.fluid[j]);
+}
+
+}  // namespace sph::bench

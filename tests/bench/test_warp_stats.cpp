@@ -7,26 +7,14 @@
 
 #include "bench/neighbour_stats.h"
 #include "bench/warp_stats.h"
-#include "tests/solver/tank_builder.h"
+#include "tests/bench/stats_tank.h"
 
 namespace sph {
 namespace {
 
 TEST(WarpStats, AgreeWithTheNeighbourCountAndBoundEachOther) {
-  for (int dim : {2, 3}) {
-    test::TankSpec s;
-    s.dim = dim;
-    s.dp = 0.02;
-    s.length = 0.6;
-    s.width = dim == 3 ? 0.3 : 0.0;
-    s.height = 0.4;
-    s.fluid_length = 0.3;
-    s.fluid_width = s.width;
-    s.fluid_height = 0.25;
-    const test::BuiltCase bc = test::build_tank(s);
-    const bench::NeighbourStats ns = bench::count_neighbours(bc.cd, bc.particles);
+  test::for_each_stats_tank([](const test::BuiltCase& bc, const bench::NeighbourStats& ns) {
     const bench::WarpStats ws = bench::count_warp_bodies(bc.cd, bc.particles);
-    SCOPED_TRACE(dim);
     EXPECT_EQ(ws.lane_pairs, ns.fluid_pairs + ns.bound_pairs);
     EXPECT_EQ(ws.tests_plain, ns.fluid_candidates + ns.bound_candidates);
     EXPECT_EQ(ws.warps, (bc.particles.size() + 31) / 32);
@@ -38,7 +26,7 @@ TEST(WarpStats, AgreeWithTheNeighbourCountAndBoundEachOther) {
     EXPECT_GE(32 * ws.body_runs_compacted, ws.lane_pairs);
     EXPECT_LE(ws.body_runs_compacted, ws.body_runs_plain);
     EXPECT_GE(ws.tests_tiled, ws.tests_plain);  // a one-row warp tests the union of its lanes' stencils
-  }
+  });
 }
 
 }  // namespace

@@ -144,10 +144,7 @@ TEST(CellPosition, LongRunErrorIsBoundedAndIndependentOfTheDomainSize) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Grids, GpuNeighbourWalk,
-                         ::testing::Values(WalkCase{2, false, false}, WalkCase{2, true, false},
-                                           WalkCase{3, false, false}, WalkCase{3, true, true},
-                                           WalkCase{3, false, true}));
+INSTANTIATE_TEST_SUITE_P(Grids, GpuNeighbourWalk, ::testing::ValuesIn(kWalkCases));
 
 }  // namespace
 }  // namespace sph

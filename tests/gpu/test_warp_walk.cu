@@ -119,10 +119,7 @@ TEST_P(GpuWarpWalk, SameNeighboursInSameOrderAsThePlainWalk) {
   if (!w.grid.periodic[0]) EXPECT_GT(tiled_warps, size_t(n / 32 / 4)) << "the tiled path ran in too few warps";
 }
 
-INSTANTIATE_TEST_SUITE_P(Grids, GpuWarpWalk,
-                         ::testing::Values(WalkCase{2, false, false}, WalkCase{2, true, false},
-                                           WalkCase{3, false, false}, WalkCase{3, true, true},
-                                           WalkCase{3, false, true}));
+INSTANTIATE_TEST_SUITE_P(Grids, GpuWarpWalk, ::testing::ValuesIn(kWalkCases));
 
 }  // namespace
 }  // namespace sph

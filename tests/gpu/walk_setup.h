@@ -17,6 +17,11 @@ struct WalkCase {
   bool px, py;
 };
 
+// The grids every walk test runs on: 2D and 3D, without periodicity and periodic along x, y or
+// both (INSTANTIATE_TEST_SUITE_P(Grids, Suite, ::testing::ValuesIn(kWalkCases))).
+inline const WalkCase kWalkCases[] = {{2, false, false}, {2, true, false}, {3, false, false}, {3, true, true},
+                                      {3, false, true}};
+
 // Random particles (type k % 3 in sorted order) in the case's grid, listed by the CPU CellList
 // and laid out as the device holds them: sorted, cell-relative, with the CSR of cell starts.
 struct WalkSetup {

@@ -30,6 +30,7 @@
 // choosing dt. Nothing else in this interface needs to change: particles keep global ids,
 // and download()/collect_excluded() gather per rank.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -99,6 +100,17 @@ class Backend {
   // known, boundmode, and for Verlet vel_prev/rho_prev. Flagged particles are not included;
   // call collect_excluded() first.
   virtual void download(ParticleArrays& p) = 0;
+  // A download in two halves, so that the time loop need not wait for it: begin_download()
+  // takes the particles as they are now (what download() would give) and returns the function
+  // that delivers them. The backend may step on before that function runs, from any thread,
+  // once; it must have run before the next begin_download() or download(). The default
+  // downloads at once.
+  using PendingDownload = std::function<void(ParticleArrays&)>;
+  virtual PendingDownload begin_download() {
+    auto p = std::make_shared<ParticleArrays>();
+    download(*p);
+    return [p](ParticleArrays& out) { out = std::move(*p); };
+  }
   virtual size_t size() const = 0;
 
   virtual void build_neighbours() = 0;

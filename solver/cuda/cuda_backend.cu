@@ -77,6 +77,97 @@ std::vector<uint32_t> boundary_list_by_ghost_cell(const CellGrid& g, const Parti
   return list;
 }
 
+// Where each downloaded array lies in the pinned staging (16-byte aligned offsets).
+struct StagingLayout {
+  size_t id = 0, mk = 0, type = 0, excl = 0, pos = 0, vr = 0, vr_pre = 0, boundmode = 0, normal = 0, list = 0;
+  size_t total = 0;
+};
+
+StagingLayout staging_layout(size_t n, size_t slots, bool verlet, bool boundmode, bool normals) {
+  StagingLayout l;
+  size_t at = 0;
+  auto take = [&](size_t& off, size_t bytes) {
+    off = at;
+    at += (bytes + 15) / 16 * 16;
+  };
+  take(l.id, 4 * n);
+  take(l.mk, 2 * n);
+  take(l.type, n);
+  take(l.excl, n);
+  take(l.pos, 16 * n);
+  take(l.vr, 16 * n);
+  take(l.vr_pre, verlet ? 16 * n : 0);
+  take(l.boundmode, boundmode ? n : 0);
+  take(l.normal, normals ? 12 * slots : 0);
+  take(l.list, normals ? 4 * slots : 0);
+  l.total = at;
+  return l;
+}
+
+// A download copied into the staging: what the unpacking needs, by value (it may run on
+// another thread while the backend steps on).
+struct StagedParticles {
+  const char* base = nullptr;
+  StagingLayout at;
+  size_t n = 0, slots = 0;
+  bool verlet = false, boundmode = false, normals = false;
+  CellGrid grid;
+  EosCoeffs<float> eos;
+};
+
+template <class T>
+const T* staged(const StagedParticles& s, size_t offset) {
+  return reinterpret_cast<const T*>(s.base + offset);
+}
+
+void unpack(const StagedParticles& s, ParticleArrays& p) {
+  const size_t n = s.n;
+  const auto* id = staged<uint32_t>(s, s.at.id);
+  const auto* mk = staged<uint16_t>(s, s.at.mk);
+  const auto* type = staged<uint8_t>(s, s.at.type);
+  const auto* excl = staged<uint8_t>(s, s.at.excl);
+  const auto* pos = staged<float4>(s, s.at.pos);
+  const auto* vr = staged<float4>(s, s.at.vr);
+  const auto* vr_pre = staged<float4>(s, s.at.vr_pre);
+  const auto* boundmode = staged<uint8_t>(s, s.at.boundmode);
+  std::vector<Vec3f> normal;
+  if (s.normals) {
+    const auto* by_slot = staged<Vec3f>(s, s.at.normal);
+    const auto* list = staged<uint32_t>(s, s.at.list);
+    normal.assign(n, Vec3f{});  // fluid particles: none
+    for (size_t t = 0; t < s.slots; ++t)
+      if (list[t] < n) normal[list[t]] = by_slot[t];
+  }
+  size_t count = 0;
+  for (size_t i = 0; i < n; ++i) count += excl[i] == kExclNone;
+  p = ParticleArrays{};
+  p.resize(count, s.normals);
+  p.press.resize(count);
+  if (s.boundmode) p.boundmode.resize(count);
+  if (s.verlet) {
+    p.vel_prev.resize(count);
+    p.rho_prev.resize(count);
+  }
+  size_t k = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (excl[i] != kExclNone) continue;
+    p.id[k] = id[i];
+    p.pos[k] = wrapped_position(s.grid, pos[i]);
+    p.vel[k] = Vec3f{vr[i].x, vr[i].y, vr[i].z};
+    p.rho[k] = vr[i].w;
+    p.type[k] = type[i];
+    p.mk[k] = mk[i];
+    p.press[k] = tait_pressure(s.eos, vr[i].w);
+    if (s.normals) p.normal[k] = normal[i];
+    if (s.boundmode) p.boundmode[k] = boundmode[i];
+    if (s.verlet) {
+      p.vel_prev[k] = Vec3f{vr_pre[i].x, vr_pre[i].y, vr_pre[i].z};
+      p.rho_prev[k] = vr_pre[i].w;
+    }
+    ++k;
+  }
+}
+
 }  // namespace
 
 CudaBackend::CudaBackend() {
@@ -86,6 +177,7 @@ CudaBackend::CudaBackend() {
   cuda_check(cudaMallocHost(&host_counts_, kBoundModeCount * sizeof(uint32_t)), "cudaMallocHost");
   std::fill(host_counts_, host_counts_ + kBoundModeCount, 0u);
   cuda_check(cudaEventCreateWithFlags(&counts_ready_, cudaEventDisableTiming), "cudaEventCreate");
+  cuda_check(cudaEventCreateWithFlags(&download_done_, cudaEventDisableTiming), "cudaEventCreate");
   for (int k = 0; k < kEventPool; ++k) {
     cudaEvent_t e;
     cuda_check(cudaEventCreate(&e), "cudaEventCreate");
@@ -105,6 +197,7 @@ CudaBackend::~CudaBackend() {
   if (host_scalars_) cudaFreeHost(host_scalars_);
   if (host_counts_) cudaFreeHost(host_counts_);
   if (counts_ready_) cudaEventDestroy(counts_ready_);
+  if (download_done_) cudaEventDestroy(download_done_);
   if (stream_) cudaStreamDestroy(stream_);
 }
 
@@ -240,61 +333,58 @@ void CudaBackend::upload(const ParticleArrays& p) {
   }
   sort_temp_.allocate(std::max<size_t>(std::max(bytes_cells, bytes_flags), 1));
 
+  staging_.allocate(staging_layout(n, has_normals_ ? bound_count_ : 0, setup_.algorithm == StepAlgorithm::Verlet,
+                                   !boundmode_.empty(), has_normals_)
+                        .total);
+
   launch_flag_fluid(integration_args(), stream_);
   cuda_check(cudaStreamSynchronize(stream_), "upload");
   cuda_check(cudaGetLastError(), "upload kernels");
 }
 
-void CudaBackend::download(ParticleArrays& p) {
+Backend::PendingDownload CudaBackend::begin_download() {
   const auto t0 = std::chrono::steady_clock::now();
-  const size_t n = n_;
-  const auto id = download_range<uint32_t>(id_, 0, n, stream_);
-  const auto mk = download_range<uint16_t>(mk_, 0, n, stream_);
-  const auto type = download_range<uint8_t>(type_, 0, n, stream_);
-  const auto excl = download_range<uint8_t>(excl_, 0, n, stream_);
-  const auto pos = download_range<float4>(pos_, 0, n, stream_);
-  const auto vr = download_range<float4>(velrho_, 0, n, stream_);
-  const bool verlet = setup_.algorithm == StepAlgorithm::Verlet;
-  const auto vr_pre = verlet ? download_range<float4>(velrho_pre_, 0, n, stream_) : std::vector<float4>{};
-  const auto normal_by_slot = has_normals_ ? download_range<Vec3f>(normal_, 0, bound_count_, stream_) : std::vector<Vec3f>{};
-  const auto list = has_normals_ ? download_range<uint32_t>(bound_list_, 0, bound_count_, stream_) : std::vector<uint32_t>{};
-  const auto boundmode = boundmode_.empty() ? std::vector<uint8_t>{} : download_range<uint8_t>(boundmode_, 0, n, stream_);
-  cuda_check(cudaStreamSynchronize(stream_), "download");
-  std::vector<Vec3f> normal;
-  if (has_normals_) {
-    normal.assign(n, Vec3f{});  // fluid particles: none
-    for (size_t t = 0; t < list.size(); ++t)
-      if (list[t] < n) normal[list[t]] = normal_by_slot[t];
+  StagedParticles s;
+  s.n = n_;
+  s.slots = has_normals_ ? bound_count_ : 0;
+  s.verlet = setup_.algorithm == StepAlgorithm::Verlet;
+  s.boundmode = !boundmode_.empty();
+  s.normals = has_normals_;
+  s.at = staging_layout(s.n, s.slots, s.verlet, s.boundmode, s.normals);
+  s.grid = grid_;
+  s.eos = setup_.physics.eos;
+  if (s.at.total > staging_.bytes()) staging_.allocate(s.at.total);  // upload() sized it: n only shrinks
+  s.base = staging_.data();
+  char* h = staging_.data();
+  auto copy = [&](const DeviceBlock& b, size_t offset, size_t bytes) {
+    if (bytes)
+      cuda_check(cudaMemcpyAsync(h + offset, b.as<void>(), bytes, cudaMemcpyDeviceToHost, stream_), "cudaMemcpyAsync");
+  };
+  copy(id_, s.at.id, 4 * s.n);
+  copy(mk_, s.at.mk, 2 * s.n);
+  copy(type_, s.at.type, s.n);
+  copy(excl_, s.at.excl, s.n);
+  copy(pos_, s.at.pos, 16 * s.n);
+  copy(velrho_, s.at.vr, 16 * s.n);
+  if (s.verlet) copy(velrho_pre_, s.at.vr_pre, 16 * s.n);
+  if (s.boundmode) copy(boundmode_, s.at.boundmode, s.n);
+  if (s.normals) {
+    copy(normal_, s.at.normal, 12 * s.slots);
+    copy(bound_list_, s.at.list, 4 * s.slots);
   }
+  cuda_check(cudaEventRecord(download_done_, stream_), "cudaEventRecord");
+  timings_.transfer += seconds_since(t0);
+  const cudaEvent_t done = download_done_;
+  return [s, done](ParticleArrays& p) {
+    cuda_check(cudaEventSynchronize(done), "download");
+    unpack(s, p);
+  };
+}
 
-  size_t count = 0;
-  for (uint8_t e : excl) count += e == kExclNone;
-  p = ParticleArrays{};
-  p.resize(count, has_normals_);
-  p.press.resize(count);
-  if (!boundmode.empty()) p.boundmode.resize(count);
-  if (verlet) {
-    p.vel_prev.resize(count);
-    p.rho_prev.resize(count);
-  }
-  size_t k = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (excl[i] != kExclNone) continue;
-    p.id[k] = id[i];
-    p.pos[k] = wrapped_position(grid_, pos[i]);
-    p.vel[k] = Vec3f{vr[i].x, vr[i].y, vr[i].z};
-    p.rho[k] = vr[i].w;
-    p.type[k] = type[i];
-    p.mk[k] = mk[i];
-    p.press[k] = tait_pressure(setup_.physics.eos, vr[i].w);
-    if (has_normals_) p.normal[k] = normal[i];
-    if (!boundmode.empty()) p.boundmode[k] = boundmode[i];
-    if (verlet) {
-      p.vel_prev[k] = Vec3f{vr_pre[i].x, vr_pre[i].y, vr_pre[i].z};
-      p.rho_prev[k] = vr_pre[i].w;
-    }
-    ++k;
-  }
+void CudaBackend::download(ParticleArrays& p) {
+  PendingDownload finish = begin_download();
+  const auto t0 = std::chrono::steady_clock::now();
+  finish(p);
   timings_.transfer += seconds_since(t0);
 }
 

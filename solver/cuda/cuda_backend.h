@@ -31,6 +31,9 @@ class CudaBackend final : public Backend {
   void setup(const BackendSetup& s) override;
   void upload(const ParticleArrays& p) override;
   void download(ParticleArrays& p) override;
+  // The copies go to page-locked staging on the stream; the returned function waits for them
+  // and unpacks (the conversion to ParticleArrays runs on the caller's thread of choice).
+  PendingDownload begin_download() override;
   size_t size() const override { return n_; }
 
   void build_neighbours() override;
@@ -96,6 +99,8 @@ class CudaBackend final : public Backend {
   DeviceScalars* host_scalars_ = nullptr;  // pinned
   uint32_t* host_counts_ = nullptr;         // pinned: the last correction's BoundMode counts
   cudaEvent_t counts_ready_ = nullptr;      // recorded behind their copy
+  PinnedBlock staging_;                     // begin_download's copies (sized at upload)
+  cudaEvent_t download_done_ = nullptr;     // recorded behind them
   int mk_count_ = 0;
   bool corrector_stage_next_ = false;  // set by the predictor: the next interact() need not sync
   // Set by a synced interact(): the flagged particles are exactly [active_, n_), the sort's

@@ -1,6 +1,7 @@
 #pragma once
 // Device memory for the CUDA backend: an owning block of bytes (allocated once, outside the
-// time loop) and the error check that turns a CUDA failure into an sph::Error.
+// time loop), its page-locked host counterpart, and the error check that turns a CUDA failure
+// into an sph::Error.
 #include <cuda_runtime.h>
 
 #include <cstddef>
@@ -43,6 +44,33 @@ class DeviceBlock {
   }
   size_t bytes() const { return bytes_; }
   bool empty() const { return ptr_ == nullptr; }
+
+ private:
+  void* ptr_ = nullptr;
+  size_t bytes_ = 0;
+};
+
+// Page-locked host memory (cudaMallocHost), so that device-to-host copies into it run
+// asynchronously on a stream.
+class PinnedBlock {
+ public:
+  PinnedBlock() = default;
+  PinnedBlock(const PinnedBlock&) = delete;
+  PinnedBlock& operator=(const PinnedBlock&) = delete;
+  ~PinnedBlock() { release(); }
+
+  void allocate(size_t bytes) {
+    release();
+    if (bytes) cuda_check(cudaMallocHost(&ptr_, bytes), "cudaMallocHost");
+    bytes_ = bytes;
+  }
+  void release() {
+    if (ptr_) cudaFreeHost(ptr_);
+    ptr_ = nullptr;
+    bytes_ = 0;
+  }
+  char* data() const { return static_cast<char*>(ptr_); }
+  size_t bytes() const { return bytes_; }
 
  private:
   void* ptr_ = nullptr;

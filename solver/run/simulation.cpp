@@ -261,13 +261,16 @@ RunSummary run_simulation(const RunOptions& opt) {
   auto snapshot = [&]() {
     snapshot_step = step;
     collect(time);
-    ParticleArrays p;
-    backend->download(p);
     info.time = time;
     info.step = step;
     info.excluded = excluded_total;
+    // The previous file must be written, and its download unpacked, before the backend
+    // downloads again; this one's copies are unpacked and written while the run goes on.
     wait_writing();
-    writing = std::async(std::launch::async, [&out, part, info, p = std::move(p)]() mutable {
+    Backend::PendingDownload finish = backend->begin_download();
+    writing = std::async(std::launch::async, [&out, part, info, finish = std::move(finish)]() mutable {
+      ParticleArrays p;
+      finish(p);
       out.write_snapshot(part, info, std::move(p));
     });
     uint64_t counts[kBoundModeCount];

@@ -4,7 +4,7 @@
 if(NOT TARGET sph_solver_testkit)
   return()
 endif()
-add_library(sph_bench_stats STATIC neighbour_stats.cpp sorted_layout.cpp warp_stats.cpp cluster_stats.cpp)
+add_library(sph_bench_stats STATIC neighbour_stats.cpp sorted_layout.cpp warp_stats.cpp cluster_stats.cpp lockstep_stats.cpp)
 target_link_libraries(sph_bench_stats PUBLIC sph_solver)
 
 add_executable(make_dambreak_case make_dambreak_case.cpp)

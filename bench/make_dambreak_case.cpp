@@ -21,6 +21,7 @@
 #include "common/error.h"
 #include "cluster_stats.h"
 #include "neighbour_stats.h"
+#include "lockstep_stats.h"
 #include "warp_stats.h"
 #include "tank_builder.h"
 
@@ -102,7 +103,7 @@ Vec3f wall_normal(const Vec3d& x, double length, double width, const Box& ob, do
 int main(int argc, char** argv) {
   double dp = 0.01, coefh = 1.0, coefsound = 20;
   int layers = 3;
-  bool stats = true, warp_stats = false, cluster_stats = false;
+  bool stats = true, warp_stats = false, cluster_stats = false, lockstep_stats = false;
   std::string out;
   CLI::App app{"make_dambreak_case: SPHERIC Test 2 dam break (tank 3.22 x 1 x 1 m, column 1.228 x 1 x 0.55 m, box\n"
                "obstacle) on the dp lattice; writes OUTDIR/dbc and OUTDIR/mdbc (new mDBC, SlipMode 2) and\n"
@@ -115,6 +116,8 @@ int main(int argc, char** argv) {
   app.add_option("--coefsound", coefsound, "c0 = coefsound sqrt(g 0.55)")->check(CLI::PositiveNumber);
   app.add_option("--layers", layers, "wall layers (3 cover 2h = 3.46 dp)")->check(CLI::Range(1, 20));
   app.add_flag("!--no-stats", stats, "skip the neighbour count (stats.txt)");
+  app.add_flag("--lockstep-stats", lockstep_stats,
+               "also count the DBC pass's plain walk in warp lockstep, cells of 2h and of h (bench/lockstep_stats.h)");
   app.add_flag("--warp-stats", warp_stats,
                "also count the DBC pass's pair-body runs per warp, plain and tiled walk (bench/warp_stats.h; "
                "about as long again as the neighbour count)");
@@ -183,6 +186,12 @@ int main(int argc, char** argv) {
       sph::bench::write_warp_stats(st, ws);
       sph::bench::write_warp_stats(std::cout, ws);
     }
+    if (lockstep_stats)
+      for (int m : {1, 2}) {
+        const sph::bench::LockstepStats ls = sph::bench::count_lockstep(bc.cd, p, m);
+        sph::bench::write_lockstep_stats(st, ls);
+        sph::bench::write_lockstep_stats(std::cout, ls);
+      }
     if (cluster_stats) {
       const sph::bench::ClusterStats cs = sph::bench::count_cluster_pairs(bc.cd, p);
       sph::bench::write_cluster_stats(st, cs);

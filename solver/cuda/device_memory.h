@@ -12,29 +12,43 @@ namespace sph {
 // Throws sph::Error "CUDA error in <what>: <cudaGetErrorString>" unless e == cudaSuccess.
 void cuda_check(cudaError_t e, const char* what);
 
-class DeviceBlock {
+// The two allocators a block can come from: device memory, and page-locked host memory (so that
+// device-to-host copies into it run asynchronously on a stream).
+struct DeviceAllocator {
+  static constexpr const char* name = "cudaMalloc";
+  static cudaError_t allocate(void** p, size_t bytes) { return cudaMalloc(p, bytes); }
+  static void release(void* p) { cudaFree(p); }
+};
+struct PinnedAllocator {
+  static constexpr const char* name = "cudaMallocHost";
+  static cudaError_t allocate(void** p, size_t bytes) { return cudaMallocHost(p, bytes); }
+  static void release(void* p) { cudaFreeHost(p); }
+};
+
+template <class Allocator>
+class MemoryBlock {
  public:
-  DeviceBlock() = default;
-  DeviceBlock(const DeviceBlock&) = delete;
-  DeviceBlock& operator=(const DeviceBlock&) = delete;
-  DeviceBlock(DeviceBlock&& o) noexcept { swap(o); }
-  DeviceBlock& operator=(DeviceBlock&& o) noexcept {
+  MemoryBlock() = default;
+  MemoryBlock(const MemoryBlock&) = delete;
+  MemoryBlock& operator=(const MemoryBlock&) = delete;
+  MemoryBlock(MemoryBlock&& o) noexcept { swap(o); }
+  MemoryBlock& operator=(MemoryBlock&& o) noexcept {
     swap(o);
     return *this;
   }
-  ~DeviceBlock() { release(); }
+  ~MemoryBlock() { release(); }
 
   void allocate(size_t bytes) {
     release();
-    if (bytes) cuda_check(cudaMalloc(&ptr_, bytes), "cudaMalloc");
+    if (bytes) cuda_check(Allocator::allocate(&ptr_, bytes), Allocator::name);
     bytes_ = bytes;
   }
   void release() {
-    if (ptr_) cudaFree(ptr_);
+    if (ptr_) Allocator::release(ptr_);
     ptr_ = nullptr;
     bytes_ = 0;
   }
-  void swap(DeviceBlock& o) noexcept {
+  void swap(MemoryBlock& o) noexcept {
     std::swap(ptr_, o.ptr_);
     std::swap(bytes_, o.bytes_);
   }
@@ -42,6 +56,7 @@ class DeviceBlock {
   T* as() const {
     return static_cast<T*>(ptr_);
   }
+  char* data() const { return static_cast<char*>(ptr_); }
   size_t bytes() const { return bytes_; }
   bool empty() const { return ptr_ == nullptr; }
 
@@ -50,31 +65,7 @@ class DeviceBlock {
   size_t bytes_ = 0;
 };
 
-// Page-locked host memory (cudaMallocHost), so that device-to-host copies into it run
-// asynchronously on a stream.
-class PinnedBlock {
- public:
-  PinnedBlock() = default;
-  PinnedBlock(const PinnedBlock&) = delete;
-  PinnedBlock& operator=(const PinnedBlock&) = delete;
-  ~PinnedBlock() { release(); }
-
-  void allocate(size_t bytes) {
-    release();
-    if (bytes) cuda_check(cudaMallocHost(&ptr_, bytes), "cudaMallocHost");
-    bytes_ = bytes;
-  }
-  void release() {
-    if (ptr_) cudaFreeHost(ptr_);
-    ptr_ = nullptr;
-    bytes_ = 0;
-  }
-  char* data() const { return static_cast<char*>(ptr_); }
-  size_t bytes() const { return bytes_; }
-
- private:
-  void* ptr_ = nullptr;
-  size_t bytes_ = 0;
-};
+using DeviceBlock = MemoryBlock<DeviceAllocator>;
+using PinnedBlock = MemoryBlock<PinnedAllocator>;
 
 }  // namespace sph

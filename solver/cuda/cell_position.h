@@ -6,8 +6,9 @@
 // since), and the absolute position stays origin(cell) + offset.
 //
 // Why: the pair loop reads 16 bytes per candidate instead of 24 (double xy + z) and computes
-// r_ij in float, exactly: r_ij = (o_i - o_j) - k * cell_size for neighbour cells k = -1, 0, 1
-// along each axis, also through a periodic wrap (the period is a whole number of cells).
+// r_ij in float, exactly: r_ij = (o_i - o_j) - k * cell_size for neighbour cells |k| <= reach
+// (1 or 2: k * cell_size is exact) along each axis, also through a periodic wrap (the period is
+// a whole number of cells).
 // Precision: an offset below 2h carries 2^-24 * 2h of rounding, whatever the domain size; a
 // 10^5-step run at 10^4 dp is as accurate as at 10 dp (tests/gpu/test_cell_position.cpp).
 // Host-callable: the upload/download and the host tests use the same functions.
@@ -23,6 +24,11 @@
 namespace sph {
 
 inline constexpr int kCellIndexBits = 30;
+
+// The GPU's cells: of h in 3D (reach 2; in warp lockstep the 5x5x5 stencil takes 0.60 of the
+// 3x3x3 one's iterations and 0.65 of its body runs at 5.3 M, bench/lockstep_stats.h, docs/PERFORMANCE.md
+// v11), of 2h in 2D (reach 1: a 2h cell there holds only about 7 particles).
+constexpr int gpu_cell_reach(int dim) { return dim == 3 ? 2 : 1; }
 inline constexpr uint32_t kCellIndexMask = (1u << kCellIndexBits) - 1u;
 
 SPH_HD SPH_INLINE uint32_t bits_of(float f) {

@@ -1,11 +1,13 @@
 #pragma once
-// The device neighbour walk over the cell list: the 3x3 (2D x-z) or 3x3x3 stencil of
-// solver/physics/cell_grid.h, with the cells of each stencil row that are adjacent in memory
-// (consecutive x, no periodic wrap between them) merged into ONE contiguous particle range.
+// The device neighbour walk over the cell list: the stencil of solver/physics/cell_grid.h
+// (2 reach + 1 cells along each axis; 3x3x3 with cells of 2h, 5x5x5 with cells of h), with the
+// cells of each stencil row that are adjacent in memory (consecutive x, no periodic wrap between
+// them) merged into ONE contiguous particle range, so that a warp's lanes walk a row in step.
 // Positions are the cell-relative float4 of solver/cuda/cell_position.h: for a neighbour in
 // the cell k cells away along an axis, r_ij = o_i - o_j - k * cell_size on that axis (also
-// through a periodic wrap), all in float. The order of visits is the CPU CellList's (stencil
-// order, then sorted order within a cell), so both backends sum a particle's pairs in one order.
+// through a periodic wrap), all in float. The order of visits is stencil order, then sorted
+// order within a cell: with reach 1 the CPU CellList's, so both backends sum a particle's pairs
+// in one order.
 #include "solver/cuda/cell_position.h"
 
 namespace sph {
@@ -22,7 +24,7 @@ SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __r
                                           const float4* __restrict__ pos, const CellCoord& c, const Vec3f& oi,
                                           float support2, Fn&& fn, const uint8_t* fluid_cells = nullptr) {
   const float csx = float(g.cell_size.x), csy = float(g.cell_size.y), csz = float(g.cell_size.z);
-  const int ylo = g.dim == 3 ? -1 : 0, yhi = g.dim == 3 ? 1 : 0;
+  const int reach = g.reach, ylo = g.dim == 3 ? -reach : 0, yhi = g.dim == 3 ? reach : 0;
   // Cells first..last (consecutive x) of row (ny, nz); the first lies kx cells from c along x.
   auto visit = [&](int first, int last, int kx, int ny, int nz, float ys, float zs) {
     const uint32_t base = uint32_t(g.index(first, ny, nz));
@@ -33,17 +35,18 @@ SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __r
       if (!wet) return;
     }
     const uint32_t b = start[base], e = start[base + cells];
-    const uint32_t b1 = cells > 1 ? start[base + 1] : e, b2 = cells > 2 ? start[base + 2] : e;
-    const float x0 = oi.x - float(kx) * csx, x1 = oi.x - float(kx + 1) * csx, x2 = oi.x - float(kx + 2) * csx;
+    // j lies in cell first + k of the row; next = where cell first + k + 1 begins.
+    int k = 0;
+    uint32_t next = cells > 1 ? start[base + 1] : e;
     for (uint32_t j = b; j < e; ++j) {
+      while (j >= next) next = ++k + 1 < cells ? start[base + k + 1] : e;
       const float4 q = pos[j];
-      const float xs = j < b1 ? x0 : (j < b2 ? x1 : x2);
-      const Vec3f dr{xs - q.x, ys - q.y, zs - q.z};
+      const Vec3f dr{oi.x - float(kx + k) * csx - q.x, ys - q.y, zs - q.z};
       const float r2 = norm2(dr);
       if (r2 < support2) fn(j, dr, r2, q);
     }
   };
-  for (int oz = -1; oz <= 1; ++oz) {
+  for (int oz = -reach; oz <= reach; ++oz) {
     int nz;
     double unused;
     if (!g.neighbour_coord(c.z, oz, 2, nz, unused)) continue;
@@ -53,7 +56,7 @@ SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __r
       if (g.dim == 3 && !g.neighbour_coord(c.y, oy, 1, ny, unused)) continue;
       const float ys = oi.y - float(oy) * csy;
       int first = -1, last = -1, kfirst = 0;
-      for (int ox = -1; ox <= 1; ++ox) {
+      for (int ox = -reach; ox <= reach; ++ox) {
         int nx;
         if (!g.neighbour_coord(c.x, ox, 0, nx, unused)) continue;
         if (first >= 0 && nx == last + 1) {

@@ -42,17 +42,18 @@ __device__ __forceinline__ void for_each_neighbour_warp(const CellGrid& g, const
     return;
   }
   const int lane = int(threadIdx.x & 31);
-  const int x_lo = max(int(__reduce_min_sync(kAll, active ? uint32_t(c.x) : kAll)) - 1, 0);
-  const int x_hi = min(int(__reduce_max_sync(kAll, active ? uint32_t(c.x) : 0u)) + 1, g.nc[0] - 1);
+  const int reach = g.reach;
+  const int x_lo = max(int(__reduce_min_sync(kAll, active ? uint32_t(c.x) : kAll)) - reach, 0);
+  const int x_hi = min(int(__reduce_max_sync(kAll, active ? uint32_t(c.x) : 0u)) + reach, g.nc[0] - 1);
   const int cy = int(row_lo % uint32_t(g.nc[1])), cz = int(row_lo / uint32_t(g.nc[1]));
   const float csx = float(g.cell_size.x), csy = float(g.cell_size.y), csz = float(g.cell_size.z);
-  const int ylo = g.dim == 3 ? -1 : 0, yhi = g.dim == 3 ? 1 : 0;
+  const int ylo = g.dim == 3 ? -reach : 0, yhi = g.dim == 3 ? reach : 0;
   // r_ij of candidate q, whose cell lies cell_index_of(q) - row_start - c.x cells from c along x.
   auto offset = [&](const float4& q, int row_start, float ys, float zs) {
     const int kx = int(cell_index_of(q)) - row_start - c.x;
     return Vec3f{oi.x - float(kx) * csx - q.x, ys - q.y, zs - q.z};
   };
-  for (int oz = -1; oz <= 1; ++oz) {
+  for (int oz = -reach; oz <= reach; ++oz) {
     int nz;
     double unused;
     if (!g.neighbour_coord(cz, oz, 2, nz, unused)) continue;

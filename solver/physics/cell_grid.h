@@ -1,7 +1,9 @@
 #pragma once
-// Geometry of the cell list (DESIGN.md section 5): cells at least 2h wide over the simulation
-// domain, so that every neighbour of a particle lies in its cell or the adjacent ones (3x3 in
-// 2D x-z, 3x3x3 in 3D). On a periodic axis the cells tile the period exactly and the stencil
+// Geometry of the cell list (DESIGN.md section 5): cells at least 2h / reach wide over the
+// simulation domain, so that every neighbour of a particle lies within `reach` cells of its own
+// along each axis: with reach 1 (cells of 2h, the CPU's) its cell or the adjacent ones (3x3 in
+// 2D x-z, 3x3x3 in 3D), with reach 2 (cells of h, the GPU's in 3D) a 5x5x5 stencil that holds
+// 0.58 of the candidates of the 3x3x3 one (125 h^3 against 216 h^3). On a periodic axis the cells tile the period exactly and the stencil
 // wraps: a neighbour found through the wrap is seen at x_j + shift (index offsets, no copies).
 // Coordinates outside the grid are clamped to the edge cells, which keeps every neighbour
 // within one cell (clamping is monotone and 1-Lipschitz).
@@ -27,6 +29,7 @@ struct CellGrid {
   int nc[3] = {1, 1, 1};
   bool periodic[3] = {false, false, false};
   int dim = 3;
+  int reach = 1;  // stencil cells each way along an axis
 
   SPH_HD int cell_count() const { return nc[0] * nc[1] * nc[2]; }
 
@@ -64,13 +67,16 @@ struct CellGrid {
   }
 };
 
-// support = 2h. Periodic axes need at least 3 cells (else the stencil would visit a cell
-// twice); make_cell_grid reports that through `ok`.
+// support = 2h; cells of support / reach. Periodic axes must be at least 3 supports long (then
+// they hold at least 3 reach >= 2 reach + 1 cells, so the stencil never visits a cell twice);
+// make_cell_grid reports that through `ok`.
 inline CellGrid make_cell_grid(const Vec3d& dmin, const Vec3d& dmax, double support, int dim, bool periodic_x,
-                               bool periodic_y, bool& ok) {
+                               bool periodic_y, bool& ok, int reach = 1) {
   CellGrid g;
   g.dim = dim;
   g.origin = dmin;
+  g.reach = reach;
+  const double cell = support / reach;
   ok = true;
   const bool per[3] = {periodic_x, dim == 3 && periodic_y, false};
   for (int a = 0; a < 3; ++a) {
@@ -82,15 +88,15 @@ inline CellGrid make_cell_grid(const Vec3d& dmin, const Vec3d& dmax, double supp
     }
     g.periodic[a] = per[a];
     if (per[a]) {
-      const int n = int(floor(len / support));
-      if (n < 3) ok = false;
+      if (int(floor(len / support)) < 3) ok = false;
+      const int n = int(floor(len / cell));
       g.nc[a] = n < 1 ? 1 : n;
       g.cell_size[a] = len / g.nc[a];
       g.period[a] = len;
     } else {
-      const int n = int(ceil(len / support));
+      const int n = int(ceil(len / cell));
       g.nc[a] = n < 1 ? 1 : n;
-      g.cell_size[a] = support;
+      g.cell_size[a] = cell;
     }
   }
   return g;

@@ -1,9 +1,10 @@
 // The CUDA backend's neighbour walk (solver/cuda/neighbour_walk.cuh, run here on the host, on
 // the cell-relative float positions of solver/cuda/cell_position.h) visits the pairs the CPU
-// CellList visits -- which tests/solver checks against brute force -- in the same order, with
-// r_ij equal to the CPU's double r_ij within float rounding of the support. Pairs may differ
-// only where r_ij lies within that rounding of the cut-off (where the kernel is 0). Random
-// particles in 2D and 3D, with and without periodicity, some flagged.
+// CellList (cells of 2h) visits -- which tests/solver checks against brute force -- with r_ij
+// equal to the CPU's double r_ij within float rounding of the support: in the same order on
+// cells of 2h, the same set on cells of h. Pairs may differ only where r_ij lies within that
+// rounding of the cut-off (where the kernel is 0). Random particles in 2D and 3D, with and
+// without periodicity, some flagged.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,12 +23,23 @@ namespace {
 
 class GpuNeighbourWalk : public ::testing::TestWithParam<WalkCase> {};
 
-TEST_P(GpuNeighbourWalk, SamePairsInSameOrderAsCpuCellList) {
+TEST_P(GpuNeighbourWalk, SamePairsAsCpuCellList) {
   WalkSetup w;
   make_walk_setup(GetParam(), w);
   if (HasFatalFailure()) return;
   const CellGrid& grid = w.grid;
   const CellList& cells = w.cells;
+  // The CPU's cells of 2h over the particles in the walk's order: ref_order[m] = walk index.
+  const bool same_grid = grid.reach == 1;
+  bool ok = false;
+  const CellGrid grid2h = make_cell_grid(w.lo, w.hi, w.support, grid.dim, grid.periodic[0], grid.periodic[1], ok);
+  ASSERT_TRUE(ok);
+  std::vector<uint8_t> tail(w.sorted.size(), 0);
+  for (size_t k = cells.active_count(); k < tail.size(); ++k) tail[k] = 1;
+  CellList ref;
+  ref.build(grid2h, w.sorted.data(), tail.data(), w.sorted.size());
+  std::vector<Vec3d> ref_pos(w.sorted.size());
+  for (size_t m = 0; m < ref_pos.size(); ++m) ref_pos[m] = w.sorted[ref.order()[m]];
   const double support = w.support, support2 = support * support;
   const std::vector<Vec3d>& sorted = w.sorted;
   const std::vector<uint32_t>& start = w.start;
@@ -40,8 +52,9 @@ TEST_P(GpuNeighbourWalk, SamePairsInSameOrderAsCpuCellList) {
   for (size_t i = 0; i < cells.active_count(); ++i) {
     std::vector<std::tuple<uint32_t, Vec3d, double>> cpu;
     std::vector<std::tuple<uint32_t, Vec3f, float>> gpu;
-    cells.for_each_neighbour(sorted[i], sorted.data(), support2,
-                             [&](uint32_t j, const Vec3d& dr, double r2) { cpu.emplace_back(j, dr, r2); });
+    ref.for_each_neighbour(sorted[i], ref_pos.data(), support2, [&](uint32_t m, const Vec3d& dr, double r2) {
+      cpu.emplace_back(ref.order()[m], dr, r2);
+    });
     const CellCoord c = cell_coord_of_index(grid, cell_index_of(rel[i]));
     ASSERT_EQ(uint32_t(grid.cell_of(sorted[i])), cell_index_of(rel[i]));
     ASSERT_EQ(uint8_t(i % 3), type_of(rel[i]));
@@ -50,6 +63,13 @@ TEST_P(GpuNeighbourWalk, SamePairsInSameOrderAsCpuCellList) {
                          EXPECT_EQ(cell_index_of(q), cell_index_of(rel[j]));
                          gpu.emplace_back(j, dr, r2);
                        });
+    if (same_grid) {
+      ASSERT_TRUE(std::is_sorted(ref.order().begin(), ref.order().end()));  // one sort: one order
+    } else {
+      const auto by_j = [](const auto& x, const auto& y) { return std::get<0>(x) < std::get<0>(y); };
+      std::sort(cpu.begin(), cpu.end(), by_j);
+      std::sort(gpu.begin(), gpu.end(), by_j);
+    }
     size_t a = 0, b = 0;
     while (a < cpu.size() || b < gpu.size()) {
       if (a < cpu.size() && b < gpu.size() && std::get<0>(cpu[a]) == std::get<0>(gpu[b])) {

@@ -15,16 +15,19 @@ namespace sph {
 struct WalkCase {
   int dim;
   bool px, py;
+  int reach = 1;  // cells of support / reach (cell_grid.h)
 };
 
 // The grids every walk test runs on: 2D and 3D, without periodicity and periodic along x, y or
-// both (INSTANTIATE_TEST_SUITE_P(Grids, Suite, ::testing::ValuesIn(kWalkCases))).
+// both, with cells of 2h and of h (INSTANTIATE_TEST_SUITE_P(Grids, Suite, ::testing::ValuesIn(kWalkCases))).
 inline const WalkCase kWalkCases[] = {{2, false, false}, {2, true, false}, {3, false, false}, {3, true, true},
-                                      {3, false, true}};
+                                      {3, false, true},  {2, true, false, 2}, {3, false, false, 2}, {3, true, true, 2},
+                                      {3, false, true, 2}};
 
 // Random particles (type k % 3 in sorted order) in the case's grid, listed by the CPU CellList
 // and laid out as the device holds them: sorted, cell-relative, with the CSR of cell starts.
 struct WalkSetup {
+  Vec3d lo, hi;
   CellGrid grid;
   double support = 0.11;
   CellList cells;
@@ -34,9 +37,11 @@ struct WalkSetup {
 };
 
 inline void make_walk_setup(const WalkCase& s, WalkSetup& w) {
-  const Vec3d lo{-0.3, s.dim == 3 ? 0.1 : 0.0, -0.2}, hi{0.7, s.dim == 3 ? 0.6 : 0.0, 0.5};
+  w.lo = {-0.3, s.dim == 3 ? 0.1 : 0.0, -0.2};
+  w.hi = {0.7, s.dim == 3 ? 0.6 : 0.0, 0.5};
+  const Vec3d lo = w.lo, hi = w.hi;
   bool ok = false;
-  w.grid = make_cell_grid(lo, hi, w.support, s.dim, s.px, s.py, ok);
+  w.grid = make_cell_grid(lo, hi, w.support, s.dim, s.px, s.py, ok, s.reach);
   ASSERT_TRUE(ok);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0, 1);

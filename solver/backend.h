@@ -6,7 +6,7 @@
 // One Symplectic step, as solver/run/ calls it (Verlet: the first half only, with
 // verlet_update instead of symplectic_predictor):
 //
-//   build_neighbours()                 cell list, cell size >= 2h, particles sorted by cell;
+//   build_neighbours()                 cell list (cells of 2h, or of h on the GPU in 3D), particles sorted by cell;
 //                                      particles flagged for exclusion go to the end
 //   boundary_correction(Predictor,..)  mDBC hook (no-op for DBC)
 //   r = interact()                     pair sums; returns the dt reductions and the number of

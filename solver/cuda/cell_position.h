@@ -24,12 +24,13 @@
 namespace sph {
 
 inline constexpr int kCellIndexBits = 30;
+inline constexpr uint32_t kCellIndexMask = (1u << kCellIndexBits) - 1u;
 
 // The GPU's cells: of h in 3D (reach 2; in warp lockstep the 5x5x5 stencil takes 0.60 of the
-// 3x3x3 one's iterations and 0.65 of its body runs at 5.3 M, bench/lockstep_stats.h, docs/PERFORMANCE.md
-// v11), of 2h in 2D (reach 1: a 2h cell there holds only about 7 particles).
+// 3x3x3 one's iterations and 0.65 of its body runs at 5.3 M, bench/lockstep_stats.h; the DBC
+// step 22 % shorter on an H100, docs/PERFORMANCE.md v12), of 2h in 2D (reach 1: a 2h cell there
+// holds only about 7 particles).
 constexpr int gpu_cell_reach(int dim) { return dim == 3 ? 2 : 1; }
-inline constexpr uint32_t kCellIndexMask = (1u << kCellIndexBits) - 1u;
 
 SPH_HD SPH_INLINE uint32_t bits_of(float f) {
 #if defined(__CUDA_ARCH__)

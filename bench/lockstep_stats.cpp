@@ -1,6 +1,7 @@
 #include "lockstep_stats.h"
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "common/error.h"
@@ -29,8 +30,6 @@ LockstepStats count_lockstep(const CaseDescription& cd, const ParticleArrays& p,
     if (fluid[k]) wet[size_t(cell[k])] = 1;
   }
   const int R = m, ylo = g.dim == 3 ? -R : 0, yhi = g.dim == 3 ? R : 0;
-  LockstepStats s;
-  s.cells_per_support = m;
   const long long nw = (long long)((n + 31) / 32);
   uint64_t rows = 0, iters = 0, tests = 0, runs = 0, pairs = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : rows, iters, tests, runs, pairs)
@@ -72,20 +71,14 @@ LockstepStats count_lockstep(const CaseDescription& cd, const ParticleArrays& p,
         }
       }
   }
-  s.warps = uint64_t(nw);
-  s.rows = rows;
-  s.iterations = iters;
-  s.lane_tests = tests;
-  s.body_runs = runs;
-  s.lane_pairs = pairs;
-  return s;
+  return LockstepStats{m, uint64_t(nw), rows, iters, tests, runs, pairs};
 }
 
 void write_lockstep_stats(std::ostream& os, const LockstepStats& s) {
-  const std::string k = "lockstep" + std::to_string(s.cells_per_support) + "_";
-  os << k << "warps " << s.warps << "\n" << k << "rows " << s.rows << "\n" << k << "iterations " << s.iterations << "\n"
-     << k << "lane_tests " << s.lane_tests << "\n" << k << "body_runs " << s.body_runs << "\n" << k << "lane_pairs "
-     << s.lane_pairs << "\n";
+  const std::pair<const char*, uint64_t> fields[] = {{"warps", s.warps},           {"rows", s.rows},
+                                                     {"iterations", s.iterations}, {"lane_tests", s.lane_tests},
+                                                     {"body_runs", s.body_runs},   {"lane_pairs", s.lane_pairs}};
+  for (const auto& [name, value] : fields) os << "lockstep" << s.cells_per_support << "_" << name << " " << value << "\n";
 }
 
 }  // namespace sph::bench

@@ -5,31 +5,19 @@
 #include <vector>
 
 #include "common/error.h"
-#include "solver/cpu/cell_list.h"
+#include "sorted_layout.h"
 
 namespace sph::bench {
 
 LockstepStats count_lockstep(const CaseDescription& cd, const ParticleArrays& p, int m) {
-  const Parameters& par = cd.parameters;
-  if (par.periodic_x || par.periodic_y) fail("count_lockstep: periodic cases are not counted");
-  const double support = 2 * cd.constants.h, support2 = support * support;
-  bool ok = true;
-  const CellGrid g = make_cell_grid(par.domain_min, par.domain_max, support / m, cd.constants.dim, false, false, ok);
-  CellList cells;
-  cells.build(g, p.pos.data(), nullptr, p.size());
-  const size_t n = cells.active_count();
-  std::vector<Vec3d> pos(n);
-  std::vector<uint8_t> fluid(n);
-  std::vector<int> cell(n);
+  if (cd.parameters.periodic_x || cd.parameters.periodic_y) fail("count_lockstep: periodic cases are not counted");
+  const SortedLayout L = sorted_layout(cd, p, "count_lockstep", m);
+  const CellGrid& g = L.grid;
+  const size_t n = L.pos.size();
   std::vector<uint8_t> wet(size_t(g.cell_count()), 0);
-  for (size_t k = 0; k < n; ++k) {
-    const uint32_t o = cells.order()[k];
-    pos[k] = p.pos[o];
-    fluid[k] = p.type[o] == uint8_t(ParticleType::Fluid);
-    cell[k] = g.cell_of(pos[k]);
-    if (fluid[k]) wet[size_t(cell[k])] = 1;
-  }
-  const int R = m, ylo = g.dim == 3 ? -R : 0, yhi = g.dim == 3 ? R : 0;
+  for (size_t k = 0; k < n; ++k)
+    if (L.fluid[k]) wet[size_t(L.cell[k])] = 1;
+  const int R = g.reach, ylo = g.dim == 3 ? -R : 0, yhi = g.dim == 3 ? R : 0;
   const long long nw = (long long)((n + 31) / 32);
   uint64_t rows = 0, iters = 0, tests = 0, runs = 0, pairs = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : rows, iters, tests, runs, pairs)
@@ -40,18 +28,18 @@ LockstepStats count_lockstep(const CaseDescription& cd, const ParticleArrays& p,
       for (int oy = ylo; oy <= yhi; ++oy) {
         uint32_t longest = 0;
         for (uint32_t k = k0; k < k1; ++k) {
-          const int cx = cell[k] % g.nc[0], row = cell[k] / g.nc[0], cy = row % g.nc[1], cz = row / g.nc[1];
+          const int cx = L.cell[k] % g.nc[0], row = L.cell[k] / g.nc[0], cy = row % g.nc[1], cz = row / g.nc[1];
           const int ny = cy + oy, nz = cz + oz;
           len[k - k0] = 0;
           if (ny < 0 || ny >= g.nc[1] || nz < 0 || nz >= g.nc[2]) continue;
           const int lo = std::max(cx - R, 0), hi = std::min(cx + R, g.nc[0] - 1);
-          if (!fluid[k]) {  // a boundary lane skips a row without fluid
+          if (!L.fluid[k]) {  // a boundary lane skips a row without fluid
             bool any = false;
             for (int x = lo; x <= hi; ++x) any = any || wet[size_t(g.index(x, ny, nz))];
             if (!any) continue;
           }
-          b[k - k0] = cells.begin(g.index(lo, ny, nz));
-          len[k - k0] = cells.end(g.index(hi, ny, nz)) - b[k - k0];
+          b[k - k0] = L.cells.begin(g.index(lo, ny, nz));
+          len[k - k0] = L.cells.end(g.index(hi, ny, nz)) - b[k - k0];
           longest = std::max(longest, len[k - k0]);
         }
         if (!longest) continue;
@@ -63,7 +51,7 @@ LockstepStats count_lockstep(const CaseDescription& cd, const ParticleArrays& p,
             if (t >= len[k - k0]) continue;
             ++tests;
             const uint32_t j = b[k - k0] + t;
-            const bool a = j != k && norm2(pos[k] - pos[j]) < support2 && (fluid[k] || fluid[j]);
+            const bool a = dbc_pass_accepts(L, k, j, L.pos[k] - L.pos[j]);
             pairs += a;
             any = any || a;
           }

@@ -4,12 +4,13 @@
 
 namespace sph::bench {
 
-SortedLayout sorted_layout(const CaseDescription& cd, const ParticleArrays& p, const char* who) {
+SortedLayout sorted_layout(const CaseDescription& cd, const ParticleArrays& p, const char* who, int reach) {
   const Parameters& par = cd.parameters;
   const double support = 2 * cd.constants.h;
   bool ok = true;
   SortedLayout L;
-  L.grid = make_cell_grid(par.domain_min, par.domain_max, support, cd.constants.dim, par.periodic_x, par.periodic_y, ok);
+  L.grid = make_cell_grid(par.domain_min, par.domain_max, support, cd.constants.dim, par.periodic_x, par.periodic_y, ok,
+                          reach);
   if (!ok) fail(who, ": a periodic axis shorter than 3 kernel supports");
   L.support2 = support * support;
   L.cells.build(L.grid, p.pos.data(), nullptr, p.size());

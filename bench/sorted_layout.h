@@ -19,9 +19,9 @@ struct SortedLayout {
   double support2 = 0;
 };
 
-// Cells of 2h over the case's domain; `who` names the caller in the error for a periodic axis
-// shorter than 3 kernel supports.
-SortedLayout sorted_layout(const CaseDescription& cd, const ParticleArrays& p, const char* who);
+// Cells of 2h / reach over the case's domain (reach 1: the CPU's and the 2D GPU's; 2: the 3D
+// GPU's); `who` names the caller in the error for a periodic axis shorter than 3 kernel supports.
+SortedLayout sorted_layout(const CaseDescription& cd, const ParticleArrays& p, const char* who, int reach = 1);
 
 // The DBC pass's pairs: j != i within 2h, a boundary i with fluid j only.
 inline bool dbc_pass_accepts(const SortedLayout& L, uint32_t i, uint32_t j, const Vec3d& dr) {

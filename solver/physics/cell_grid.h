@@ -1,12 +1,12 @@
 #pragma once
 // Geometry of the cell list (DESIGN.md section 5): cells at least 2h / reach wide over the
 // simulation domain, so that every neighbour of a particle lies within `reach` cells of its own
-// along each axis: with reach 1 (cells of 2h, the CPU's) its cell or the adjacent ones (3x3 in
-// 2D x-z, 3x3x3 in 3D), with reach 2 (cells of h, the GPU's in 3D) a 5x5x5 stencil that holds
-// 0.58 of the candidates of the 3x3x3 one (125 h^3 against 216 h^3). On a periodic axis the cells tile the period exactly and the stencil
-// wraps: a neighbour found through the wrap is seen at x_j + shift (index offsets, no copies).
-// Coordinates outside the grid are clamped to the edge cells, which keeps every neighbour
-// within one cell (clamping is monotone and 1-Lipschitz).
+// along each axis. Reach 1 (cells of 2h, the CPU's): its cell or the adjacent ones (3x3 in 2D
+// x-z, 3x3x3 in 3D). Reach 2 (cells of h, the GPU's in 3D): a 5x5x5 stencil with 0.58 of the
+// 3x3x3 one's candidates (125 h^3 against 216 h^3). On a periodic axis the cells tile the period
+// exactly and the stencil wraps: a neighbour found through the wrap is seen at x_j + shift (index
+// offsets, no copies). Coordinates outside the grid are clamped to the edge cells, which keeps
+// every neighbour within reach (clamping is monotone and 1-Lipschitz).
 #include <cmath>
 
 #include "common/hd.h"

@@ -29,7 +29,7 @@ TEST_P(GpuNeighbourWalk, SamePairsAsCpuCellList) {
   if (HasFatalFailure()) return;
   const CellGrid& grid = w.grid;
   const CellList& cells = w.cells;
-  // The CPU's cells of 2h over the particles in the walk's order: ref_order[m] = walk index.
+  // The CPU's cells of 2h over the particles in the walk's order: ref.order()[m] = walk index.
   const bool same_grid = grid.reach == 1;
   bool ok = false;
   const CellGrid grid2h = make_cell_grid(w.lo, w.hi, w.support, grid.dim, grid.periodic[0], grid.periodic[1], ok);
@@ -40,6 +40,7 @@ TEST_P(GpuNeighbourWalk, SamePairsAsCpuCellList) {
   ref.build(grid2h, w.sorted.data(), tail.data(), w.sorted.size());
   std::vector<Vec3d> ref_pos(w.sorted.size());
   for (size_t m = 0; m < ref_pos.size(); ++m) ref_pos[m] = w.sorted[ref.order()[m]];
+  if (same_grid) ASSERT_TRUE(std::is_sorted(ref.order().begin(), ref.order().end()));  // one sort: one order
   const double support = w.support, support2 = support * support;
   const std::vector<Vec3d>& sorted = w.sorted;
   const std::vector<uint32_t>& start = w.start;
@@ -63,9 +64,7 @@ TEST_P(GpuNeighbourWalk, SamePairsAsCpuCellList) {
                          EXPECT_EQ(cell_index_of(q), cell_index_of(rel[j]));
                          gpu.emplace_back(j, dr, r2);
                        });
-    if (same_grid) {
-      ASSERT_TRUE(std::is_sorted(ref.order().begin(), ref.order().end()));  // one sort: one order
-    } else {
+    if (!same_grid) {  // the same pairs, in another order
       const auto by_j = [](const auto& x, const auto& y) { return std::get<0>(x) < std::get<0>(y); };
       std::sort(cpu.begin(), cpu.end(), by_j);
       std::sort(gpu.begin(), gpu.end(), by_j);

@@ -135,6 +135,10 @@ void for_each_parameter(P& p, Fn&& fn) {
   fn("RhopOutMax", p.rhop_out_max);
   fn("XPeriodic", p.periodic_x);
   fn("YPeriodic", p.periodic_y);
+  fn("XPeriodicIncY", p.periodic_x_inc.y);
+  fn("XPeriodicIncZ", p.periodic_x_inc.z);
+  fn("YPeriodicIncX", p.periodic_y_inc.x);
+  fn("YPeriodicIncZ", p.periodic_y_inc.z);
 }
 
 template <class T>

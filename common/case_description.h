@@ -76,6 +76,11 @@ struct Parameters {
   double rhop_out_max = 1300;
   bool periodic_x = false;
   bool periodic_y = false;
+  // DualSPHysics's periodic increments (XPeriodicIncY, XPeriodicIncZ, YPeriodicIncX,
+  // YPeriodicIncZ): a particle that leaves through the axis's maximum and re-enters at its
+  // minimum has these added to its other coordinates (an inclined or sheared periodic channel).
+  // At most one axis may have them; the component along the axis itself is always 0.
+  Vec3d periodic_x_inc{}, periodic_y_inc{};
   Vec3d domain_min{}, domain_max{};  // simulation domain, resolved to numbers
 };
 

@@ -14,7 +14,7 @@ NeighbourStats count_neighbours(const CaseDescription& cd, const ParticleArrays&
   bool ok = true;
   const CellGrid grid =
       make_cell_grid(par.domain_min, par.domain_max, support, cd.constants.dim, par.periodic_x, par.periodic_y, ok);
-  if (!ok) fail("count_neighbours: a periodic axis shorter than 3 kernel supports");
+  if (!ok) fail("count_neighbours: a periodic axis shorter than one kernel support");
   CellList cells;
   cells.build(grid, p.pos.data(), nullptr, p.size());
   const std::vector<uint32_t>& order = cells.order();

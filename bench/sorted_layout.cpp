@@ -11,7 +11,7 @@ SortedLayout sorted_layout(const CaseDescription& cd, const ParticleArrays& p, c
   SortedLayout L;
   L.grid = make_cell_grid(par.domain_min, par.domain_max, support, cd.constants.dim, par.periodic_x, par.periodic_y, ok,
                           reach);
-  if (!ok) fail(who, ": a periodic axis shorter than 3 kernel supports");
+  if (!ok) fail(who, ": a periodic axis shorter than one kernel support");
   L.support2 = support * support;
   L.cells.build(L.grid, p.pos.data(), nullptr, p.size());
   const size_t n = L.cells.active_count();

@@ -20,7 +20,7 @@ struct SortedLayout {
 };
 
 // Cells of 2h / reach over the case's domain (reach 1: the CPU's and the 2D GPU's; 2: the 3D
-// GPU's); `who` names the caller in the error for a periodic axis shorter than 3 kernel supports.
+// GPU's); `who` names the caller in the error for a periodic axis shorter than one kernel support.
 SortedLayout sorted_layout(const CaseDescription& cd, const ParticleArrays& p, const char* who, int reach = 1);
 
 // The DBC pass's pairs: j != i within 2h, a boundary i with fluid j only.

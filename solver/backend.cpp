@@ -2,6 +2,7 @@
 
 #include "common/error.h"
 #include "solver/cpu/cpu_backend.h"
+#include "solver/physics/cell_grid.h"
 
 namespace sph {
 
@@ -17,6 +18,20 @@ bool gpu_backend_available() {
 #else
   return false;
 #endif
+}
+
+CellGrid backend_cell_grid(const PhysicsParams& p, int reach) {
+  bool ok = true;
+  const CellGrid g = make_cell_grid(p.domain_min, p.domain_max, 2.0 * double(p.h), p.dim, p.periodic_x, p.periodic_y,
+                                    ok, reach, p.periodic_incs);
+  if (!ok) {
+    const double support = 2.0 * double(p.h), lx = p.domain_max.x - p.domain_min.x;
+    const bool short_x = p.periodic_x && !(lx >= support * (1 - 1e-9));
+    fail("the periodic ", short_x ? "x" : "y", " axis of the simulation domain is ",
+         short_x ? lx : p.domain_max.y - p.domain_min.y, " m long; it must be at least one kernel support (2h = ",
+         support, " m)");
+  }
+  return g;
 }
 
 std::unique_ptr<Backend> make_cpu_backend() { return std::make_unique<CpuBackend>(); }

@@ -71,6 +71,11 @@ inline void check_backend_setup(const BackendSetup& s) {
     fail("particle shifting is applied in the Symplectic corrector: it needs StepAlgorithm = 2 (Symplectic)");
 }
 
+// The cell grid of a backend (cells of 2h / reach), with the case's periodic axes and
+// increments; refuses a period shorter than one kernel support (backend.cpp).
+struct CellGrid;
+CellGrid backend_cell_grid(const PhysicsParams& p, int reach);
+
 struct InteractionResult {
   StepReductions reductions;
   uint64_t flagged = 0;  // particles flagged for exclusion, waiting for collect_excluded()

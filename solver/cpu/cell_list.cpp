@@ -40,6 +40,10 @@ void CellList::dilate(const std::vector<uint8_t>& flag, std::vector<uint8_t>& ne
             }
           }
         }
+        // Through a seam with increments the stencil lands on other rows (cell_grid.h): the
+        // cells next to that seam count as near, which only costs a walk that finds nothing.
+        const int ca = g.inc_axis == 0 ? cx : cy;
+        if (g.inc_axis >= 0 && (ca == 0 || ca == g.nc[g.inc_axis] - 1)) any = 1;
         near[g.index(cx, cy, cz)] = any;
       }
 }

@@ -39,11 +39,7 @@ void CpuBackend::setup(const BackendSetup& s) {
   setup_ = s;
   if (s.threads > 0) omp_set_num_threads(s.threads);
   const PhysicsParams& p = s.physics;
-  bool ok = true;
-  grid_ = make_cell_grid(p.domain_min, p.domain_max, 2.0 * double(p.h), p.dim, p.periodic_x, p.periodic_y, ok);
-  if (!ok)
-    fail("a periodic axis of the simulation domain must be at least 3 kernel supports (6h = ", 6.0 * p.h,
-         " m) long");
+  grid_ = backend_cell_grid(p, 1);
   check_backend_setup(s);
   variant_ = select_variant(p);
 }

@@ -209,12 +209,7 @@ void CudaBackend::setup(const BackendSetup& s) {
   if (p.bound == BoundModel::MdbcNew && motion_slots > kMotionsPerLaunch)
     fail("the GPU backend's new mDBC takes at most ", kMotionsPerLaunch, " moving bodies, the case has ",
          motion_slots, " (use --device cpu)");
-  bool ok = true;
-  grid_ = make_cell_grid(p.domain_min, p.domain_max, 2.0 * double(p.h), p.dim, p.periodic_x, p.periodic_y, ok,
-                         gpu_cell_reach(p.dim));
-  if (!ok)
-    fail("a periodic axis of the simulation domain must be at least 3 kernel supports (6h = ", 6.0 * p.h,
-         " m) long");
+  grid_ = backend_cell_grid(p, gpu_cell_reach(p.dim));
   const uint64_t nc = uint64_t(grid_.nc[0]) * grid_.nc[1] * grid_.nc[2];
   if (nc >= (uint64_t(1) << kCellIndexBits))
     fail("the simulation domain has ", nc, " cells of ", 2.0 / grid_.reach, "h; the GPU backend takes at most 2^",

@@ -12,17 +12,12 @@
 
 namespace sph {
 
-// Calls fn(j, dr, r2, p_j) for every j with r2 = |dr|^2 < support2, dr = x_i - x_j (the
-// periodic image of x_j through a wrap); includes i itself (r2 = 0). The query point is given
-// by its cell c and its offset from that cell's origin (a ghost node works as well as a
-// particle). Host-callable too, so that a host test can check it against the CPU CellList.
-// With fluid_cells (a byte per cell, 1 where the cell holds fluid), a row of cells none of
-// which holds fluid is skipped: for callers that only take fluid neighbours (boundary
-// particles, ghost nodes), the same calls in the same order, without walking dry walls.
+// The stencil around the query (cell c, offset oi); with `filtered`, only the cells of seam
+// class k along the increment axis (cell_grid.h).
 template <class Fn>
-SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __restrict__ start,
-                                          const float4* __restrict__ pos, const CellCoord& c, const Vec3f& oi,
-                                          float support2, Fn&& fn, const uint8_t* fluid_cells = nullptr) {
+SPH_HD SPH_INLINE void walk_seam_class(const CellGrid& g, const uint32_t* __restrict__ start,
+                                       const float4* __restrict__ pos, const CellCoord& c, const Vec3f& oi,
+                                       float support2, Fn& fn, const uint8_t* fluid_cells, int k, bool filtered) {
   const float csx = float(g.cell_size.x), csy = float(g.cell_size.y), csz = float(g.cell_size.z);
   const int reach = g.reach, ylo = g.dim == 3 ? -reach : 0, yhi = g.dim == 3 ? reach : 0;
   // Cells first..last (consecutive x) of row (ny, nz); the first lies kx cells from c along x.
@@ -31,17 +26,17 @@ SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __r
     const int cells = last - first + 1;
     if (fluid_cells) {
       bool wet = false;
-      for (int k = 0; k < cells; ++k) wet = wet || fluid_cells[base + k];
+      for (int q = 0; q < cells; ++q) wet = wet || fluid_cells[base + q];
       if (!wet) return;
     }
     const uint32_t b = start[base], e = start[base + cells];
-    // j lies in cell first + k of the row; next = where cell first + k + 1 begins.
-    int k = 0;
+    // j lies in cell first + m of the row; next = where cell first + m + 1 begins.
+    int m = 0;
     uint32_t next = cells > 1 ? start[base + 1] : e;
     for (uint32_t j = b; j < e; ++j) {
-      while (j >= next) next = ++k + 1 < cells ? start[base + k + 1] : e;
+      while (j >= next) next = ++m + 1 < cells ? start[base + m + 1] : e;
       const float4 q = pos[j];
-      const Vec3f dr{oi.x - float(kx + k) * csx - q.x, ys - q.y, zs - q.z};
+      const Vec3f dr{oi.x - float(kx + m) * csx - q.x, ys - q.y, zs - q.z};
       const float r2 = norm2(dr);
       if (r2 < support2) fn(j, dr, r2, q);
     }
@@ -53,12 +48,16 @@ SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __r
     const float zs = oi.z - float(oz) * csz;
     for (int oy = ylo; oy <= yhi; ++oy) {
       int ny = 0;
-      if (g.dim == 3 && !g.neighbour_coord(c.y, oy, 1, ny, unused)) continue;
+      double sy = 0;
+      if (g.dim == 3 && !g.neighbour_coord(c.y, oy, 1, ny, sy)) continue;
+      if (filtered && !g.in_seam_class(1, sy, k)) continue;
       const float ys = oi.y - float(oy) * csy;
       int first = -1, last = -1, kfirst = 0;
       for (int ox = -reach; ox <= reach; ++ox) {
         int nx;
-        if (!g.neighbour_coord(c.x, ox, 0, nx, unused)) continue;
+        double sx;
+        if (!g.neighbour_coord(c.x, ox, 0, nx, sx)) continue;
+        if (filtered && !g.in_seam_class(0, sx, k)) continue;
         if (first >= 0 && nx == last + 1) {
           last = nx;
           continue;
@@ -69,6 +68,46 @@ SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __r
       }
       if (first >= 0) visit(first, last, kfirst, ny, nz, ys, zs);
     }
+  }
+}
+
+// Calls fn(j, dr, r2, p_j) for every j with r2 = |dr|^2 < support2, dr = x_i - x_j (the
+// periodic image of x_j through a wrap; with a short period, once per image within reach);
+// includes i itself (r2 = 0). The query point is given by its cell c and its offset from that
+// cell's origin (a ghost node works as well as a particle). Host-callable too, so that a host
+// test can check it against the CPU CellList. With fluid_cells (a byte per cell, 1 where the
+// cell holds fluid), a row of cells none of which holds fluid is skipped: for callers that only
+// take fluid neighbours (boundary particles, ghost nodes), the same calls in the same order,
+// without walking dry walls. With periodic increments, the seam classes -1, 0, +1 in turn, the
+// other two around the query moved by -inc / +inc (its cell and offset found again off the
+// increment axis), as the CPU CellList does.
+template <class Fn>
+SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __restrict__ start,
+                                          const float4* __restrict__ pos, const CellCoord& c, const Vec3f& oi,
+                                          float support2, Fn&& fn, const uint8_t* fluid_cells = nullptr) {
+  if (g.inc_axis < 0) {
+    walk_seam_class(g, start, pos, c, oi, support2, fn, fluid_cells, 0, false);
+    return;
+  }
+  const Vec3d o = cell_origin(g, c);
+  const Vec3d x{o.x + double(oi.x), o.y + double(oi.y), o.z + double(oi.z)};
+  for (int k = -1; k <= 1; ++k) {
+    if (k == 0) {
+      walk_seam_class(g, start, pos, c, oi, support2, fn, fluid_cells, 0, true);
+      continue;
+    }
+    const Vec3d q = g.seam_query(x, k);
+    CellCoord cq = cell_coord_of(g, q);
+    const Vec3d oq = cell_origin(g, cq);
+    Vec3f off{float(q.x - oq.x), float(q.y - oq.y), float(q.z - oq.z)};
+    if (g.inc_axis == 0) {
+      cq.x = c.x;
+      off.x = oi.x;
+    } else {
+      cq.y = c.y;
+      off.y = oi.y;
+    }
+    walk_seam_class(g, start, pos, cq, off, support2, fn, fluid_cells, k, true);
   }
 }
 

@@ -19,7 +19,7 @@ namespace sph {
 // candidates of those tiles run back to back (the body runs as often as the busiest lane's count
 // over Tiles tiles; bench/warp_stats counts 1 and 4). tile: 32 Tiles float4 of shared memory for
 // this warp. Falls back to each lane walking alone (for_each_neighbour, with fluid_cells) when
-// the active lanes span several rows of cells or x is periodic.
+// the active lanes span several rows of cells, x is periodic or a seam has increments.
 template <int Tiles, class Accept, class Fn>
 __device__ __forceinline__ void for_each_neighbour_warp(const CellGrid& g, const uint32_t* __restrict__ start,
                                                         const float4* __restrict__ pos, const CellCoord& c,
@@ -31,7 +31,7 @@ __device__ __forceinline__ void for_each_neighbour_warp(const CellGrid& g, const
   const uint32_t row_lo = __reduce_min_sync(kAll, active ? row : kAll);
   const uint32_t row_hi = __reduce_max_sync(kAll, active ? row : 0u);
   if (row_lo > row_hi) return;  // no active lane
-  if (row_lo != row_hi || g.periodic[0]) {
+  if (row_lo != row_hi || g.periodic[0] || g.inc_axis >= 0) {
     if (active)
       for_each_neighbour(
           g, start, pos, c, oi, support2,

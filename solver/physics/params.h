@@ -10,6 +10,7 @@
 #include "common/hd.h"
 #include "common/kernels.h"
 #include "common/vec.h"
+#include "solver/physics/periodic_increments.h"
 
 namespace sph {
 
@@ -63,6 +64,7 @@ struct PhysicsParams {
   // Domain and periodicity (periodic axes wrap; others exclude particles that leave).
   Vec3d domain_min{}, domain_max{};
   bool periodic_x = false, periodic_y = false;
+  PeriodicIncrements periodic_incs;  // XPeriodicInc* / YPeriodicInc*
 
   ShiftingParams shifting;
   bool tensile_control = false;  // TensileControl = 1: (p_j - p_i) where p_i < 0 (pair_terms.h)
@@ -108,6 +110,9 @@ inline PhysicsParams make_physics_params(const CaseDescription& cd, BoundModel b
   pp.domain_max = p.domain_max;
   pp.periodic_x = p.periodic_x;
   pp.periodic_y = p.periodic_y;
+  const bool inc_x = p.periodic_x_inc.y != 0 || p.periodic_x_inc.z != 0;
+  const bool inc_y = p.periodic_y_inc.x != 0 || p.periodic_y_inc.z != 0;
+  if (inc_x || inc_y) pp.periodic_incs = {inc_x ? 0 : 1, inc_x ? p.periodic_x_inc : p.periodic_y_inc};
   pp.shifting.mode = ShiftMode(p.shifting);  // 0..3, checked by solve (run/simulation.cpp)
   pp.shifting.coef = float(std::fabs(p.shift_coef));
   pp.shifting.tfs = float(p.shift_tfs);

@@ -32,7 +32,8 @@ TEST_P(GpuNeighbourWalk, SamePairsAsCpuCellList) {
   // The CPU's cells of 2h over the particles in the walk's order: ref.order()[m] = walk index.
   const bool same_grid = grid.reach == 1;
   bool ok = false;
-  const CellGrid grid2h = make_cell_grid(w.lo, w.hi, w.support, grid.dim, grid.periodic[0], grid.periodic[1], ok);
+  const CellGrid grid2h = make_cell_grid(w.lo, w.hi, w.support, grid.dim, grid.periodic[0], grid.periodic[1], ok, 1,
+                                         {grid.inc_axis, grid.inc});
   ASSERT_TRUE(ok);
   std::vector<uint8_t> tail(w.sorted.size(), 0);
   for (size_t k = cells.active_count(); k < tail.size(); ++k) tail[k] = 1;
@@ -64,25 +65,36 @@ TEST_P(GpuNeighbourWalk, SamePairsAsCpuCellList) {
                          EXPECT_EQ(cell_index_of(q), cell_index_of(rel[j]));
                          gpu.emplace_back(j, dr, r2);
                        });
-    if (!same_grid) {  // the same pairs, in another order
-      const auto by_j = [](const auto& x, const auto& y) { return std::get<0>(x) < std::get<0>(y); };
+    if (!same_grid) {  // the same pairs, in another order (a short period: j once per image)
+      const auto by_j = [](const auto& x, const auto& y) {
+        const auto& dx = std::get<1>(x);
+        const auto& dy = std::get<1>(y);
+        return std::tie(std::get<0>(x), dx.x, dx.y, dx.z) < std::tie(std::get<0>(y), dy.x, dy.y, dy.z);
+      };
       std::sort(cpu.begin(), cpu.end(), by_j);
       std::sort(gpu.begin(), gpu.end(), by_j);
     }
     size_t a = 0, b = 0;
     while (a < cpu.size() || b < gpu.size()) {
+      // The same pair: the same j through the same image (r_ij equal up to rounding; two images
+      // of j differ by a period, at least 2h).
       if (a < cpu.size() && b < gpu.size() && std::get<0>(cpu[a]) == std::get<0>(gpu[b])) {
         const Vec3d d = std::get<1>(cpu[a]) - Vec3d(std::get<1>(gpu[b]));
-        worst = std::max({worst, std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
-        ++a, ++b;
-        continue;
+        const double diff = std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)});
+        if (diff < 0.5 * support) {
+          worst = std::max(worst, diff);
+          ++a, ++b;
+          continue;
+        }
       }
       // A pair seen by one walk only must sit at the cut-off.
-      const bool cpu_only = b == gpu.size() || (a < cpu.size() && std::get<0>(cpu[a]) != std::get<0>(gpu[b]) &&
-                                                 std::fabs(std::sqrt(std::get<2>(cpu[a])) - support) < tol);
+      const bool cpu_only =
+          b == gpu.size() || (a < cpu.size() && std::fabs(std::sqrt(std::get<2>(cpu[a])) - support) < tol);
       const double r = cpu_only ? std::sqrt(std::get<2>(cpu[a])) : std::sqrt(double(std::get<2>(gpu[b])));
       ASSERT_LT(std::fabs(r - support), tol) << "particle " << i << ": pair at r = " << r << " seen by one walk only";
-      ++at_cutoff;
+      // A period of exactly 2h puts every particle's own images at the cut-off: not counted.
+      const uint32_t j = cpu_only ? std::get<0>(cpu[a]) : std::get<0>(gpu[b]);
+      if (j != i) ++at_cutoff;
       if (cpu_only) ++a;
       else ++b;
     }
@@ -127,7 +139,8 @@ TEST_P(GpuNeighbourWalk, FluidCellsSkipOnlyRowsWithoutFluid) {
     fluid_pairs += plain.size();
   }
   EXPECT_GT(fluid_pairs, w.cells.active_count());  // fluid neighbours were found at all
-  EXPECT_LT(calls_skipping, calls_plain * 3 / 4);  // and the dry rows (most of the box) were skipped
+  // and the dry rows (most of a long box) were skipped
+  if (GetParam().len_x == 0) EXPECT_LT(calls_skipping, calls_plain * 3 / 4);
 }
 
 // Integration in cell-relative float (DESIGN.md section 5): 10^5 steps of a particle re-binned

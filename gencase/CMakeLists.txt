@@ -14,6 +14,7 @@ add_library(sph_gencase STATIC
   parse_initials.cpp
   parse_motion.cpp
   shapes.cpp
+  simulation_domain.cpp
   vtk_mesh_io.cpp)
 target_include_directories(sph_gencase PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_gencase PUBLIC sph_common OpenMP::OpenMP_CXX

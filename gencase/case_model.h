@@ -33,7 +33,8 @@ struct DrawnBoundary {
 struct DomainBound {
   bool is_default = true;
   double value = 0;     // the number, or the increment
-  bool percent = false; // increment in % of the particle bounding box size
+  bool percent = false; // increment in % of the size of the default range on that axis
+  std::string where;    // file:line of its posmin/posmax element; empty when not given
 };
 
 struct GenCase {

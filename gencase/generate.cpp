@@ -4,14 +4,9 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "gencase/simulation_domain.h"
 
 namespace sph::gen {
-
-double resolve_domain(const DomainBound& b, double lo, double hi, bool is_max) {
-  if (!b.is_default) return b.value;
-  double base = is_max ? hi : lo;
-  return base + (b.percent ? b.value / 100.0 * (hi - lo) : b.value);
-}
 
 Generated generate(GenCase& gc, const std::string& name) {
   Lattice& lat = gc.lat;
@@ -110,13 +105,8 @@ Generated generate(GenCase& gc, const std::string& name) {
     pa.rho[q] = float(rho);
   }
 
-  for (int a = 0; a < 3; ++a) {
-    cd.parameters.domain_min[a] = resolve_domain(gc.dom_min[a], box.lo[a], box.hi[a], false);
-    cd.parameters.domain_max[a] = resolve_domain(gc.dom_max[a], box.lo[a], box.hi[a], true);
-    if (cd.parameters.domain_max[a] < cd.parameters.domain_min[a])
-      fail(gc.path, ": simulationdomain posmax.", "xyz"[a], " (", cd.parameters.domain_max[a], ") is below posmin (",
-           cd.parameters.domain_min[a], ")");
-  }
+  resolve_simulation_domain(gc, box, cd.parameters);
+  check_periodic_seams(gc, cd.parameters, box);
 
   if (g.with_normals) {
     auto region = fluid_region(lat, gc.slot_is_fluid, box);

@@ -16,7 +16,4 @@ struct Generated {
 // `name` is CASE (particles_file = CASE.bin). Throws sph::Error.
 Generated generate(GenCase& gc, const std::string& name);
 
-// Resolves one simulationdomain end: default = the particle bounding box.
-double resolve_domain(const DomainBound& b, double box_lo, double box_hi, bool is_max);
-
 }  // namespace sph::gen

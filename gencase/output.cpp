@@ -161,6 +161,14 @@ void print_summary(std::ostream& os, const GenCase& gc, const Generated& g) {
   const auto& p = cd.parameters;
   os << "  domain (" << p.domain_min.x << ", " << p.domain_min.y << ", " << p.domain_min.z << ") - (" << p.domain_max.x
      << ", " << p.domain_max.y << ", " << p.domain_max.z << ")\n";
+  for (int a = 0; a < 2; ++a) {
+    if (!(a == 0 ? p.periodic_x : p.periodic_y)) continue;
+    const double L = p.domain_max[a] - p.domain_min[a];
+    const Vec3d& inc = a == 0 ? p.periodic_x_inc : p.periodic_y_inc;
+    os << "  periodic " << "xy"[a] << ": period " << L << " (" << L / c.dp << " dp)";
+    if (inc != Vec3d{}) os << ", increments at re-entry (" << inc.x << ", " << inc.y << ", " << inc.z << ")";
+    os << "\n";
+  }
   os << "  " << std::left << std::setw(8) << "type" << std::right << std::setw(6) << "mk" << std::setw(8) << "local"
      << std::setw(12) << "particles";
   if (g.with_normals)

@@ -1,4 +1,5 @@
 // execution/parameters (DualSPHysics keys), simulationdomain, special/wavepaddles/piston.
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <iterator>
@@ -44,6 +45,44 @@ DomainBound parse_domain_value(const std::string& where, std::string s) {
   return b;
 }
 
+// As in DualSPHysics (JSph::LoadConfigParameters), an increment key makes its axis periodic;
+// refuses what the solver cannot honour. `given` maps each parameter key of the case to its file:line.
+void resolve_periodicity(const std::map<std::string, std::string>& given, int dim, Parameters& p) {
+  auto at = [&](const char* key) {
+    auto it = given.find(key);
+    return it == given.end() ? std::string() : it->second;
+  };
+  for (const char* axis : {"X", "Y"}) {
+    const std::string flag = std::string(axis) + "Periodic";
+    bool& periodic = axis[0] == 'X' ? p.periodic_x : p.periodic_y;
+    for (const char* other : {"X", "Y", "Z"}) {
+      const std::string inc = flag + "Inc" + other;
+      if (other[0] == axis[0] || at(inc.c_str()).empty()) continue;
+      if (!at(flag.c_str()).empty() && !periodic)
+        fail(at(flag.c_str()), ": parameter ", flag, " = 0, but ", inc, " (", at(inc.c_str()), ") makes ",
+             char(std::tolower(axis[0])), " periodic (in DualSPHysics an increment key switches periodicity on); "
+             "remove one of them");
+      periodic = true;
+    }
+  }
+  if (p.periodic_x_inc != Vec3d{} && p.periodic_y_inc != Vec3d{}) {
+    const std::string yk = p.periodic_y_inc.x != 0 ? "YPeriodicIncX" : "YPeriodicIncZ";
+    fail(at(yk.c_str()), ": parameter ", yk, ": increments on both periodic axes (x has XPeriodicIncY/IncZ); "
+         "at most one of x and y may have them");
+  }
+  if (dim != 2) return;
+  if (p.periodic_x_inc.y != 0)
+    fail(at("XPeriodicIncY"), ": parameter XPeriodicIncY = ", p.periodic_x_inc.y, " in a 2D case (the x-z plane: "
+         "pointmin.y == pointmax.y); nothing may move in y, use 0 or leave it out");
+  if (p.periodic_y) {
+    std::string key = "YPeriodic";
+    for (const char* k : {"YPeriodicIncX", "YPeriodicIncZ"})
+      if (!at(k).empty()) key = k;
+    fail(at(key.c_str()), ": parameter ", key, " makes y periodic in a 2D case (the x-z plane: pointmin.y == "
+         "pointmax.y has one y row); leave it out");
+  }
+}
+
 void parse_parameters(const XmlDocument& doc, pugi::xml_node pn, GenCase& gc) {
   Parameters& p = gc.cd.parameters;
   p.step_algorithm = StepAlgorithm::Verlet;
@@ -71,7 +110,13 @@ void parse_parameters(const XmlDocument& doc, pugi::xml_node pn, GenCase& gc) {
   std::vector<std::string> all;
   for (auto& [k, v] : keys) all.push_back(k);
   for (auto& k : ignored) all.push_back(k);
-  for (const char* k : {"XPeriodicIncY", "XPeriodicIncZ", "YPeriodicIncX", "YPeriodicIncZ", "DtFixedFile"}) all.push_back(k);
+  const std::map<std::string, double*> increments = {{"XPeriodicIncY", &p.periodic_x_inc.y},
+                                                     {"XPeriodicIncZ", &p.periodic_x_inc.z},
+                                                     {"YPeriodicIncX", &p.periodic_y_inc.x},
+                                                     {"YPeriodicIncZ", &p.periodic_y_inc.z}};
+  for (auto& [k, v] : increments) all.push_back(k);
+  all.push_back("DtFixedFile");
+  std::map<std::string, std::string> given;  // key -> file:line
 
   for (auto e : pn.children()) {
     if (e.type() != pugi::node_element) continue;
@@ -88,6 +133,7 @@ void parse_parameters(const XmlDocument& doc, pugi::xml_node pn, GenCase& gc) {
           DomainBound& b = m ? gc.dom_max[a] : gc.dom_min[a];
           b = has_attr(n, an) ? parse_domain_value(doc.where(n) + ": " + n.name() + "." + an, n.attribute(an).value())
                               : DomainBound{};
+          b.where = doc.where(n);
         }
       }
       continue;
@@ -96,6 +142,7 @@ void parse_parameters(const XmlDocument& doc, pugi::xml_node pn, GenCase& gc) {
     check_attributes(doc, e, {"key", "value"});
     std::string key = attr_string(doc, e, "key"), value = attr_string(doc, e, "value");
     const std::string where = doc.where(e);
+    given[key] = where;
     auto it = keys.find(key);
     if (it != keys.end()) {
       it->second(value, where + ": parameter " + key);
@@ -109,16 +156,15 @@ void parse_parameters(const XmlDocument& doc, pugi::xml_node pn, GenCase& gc) {
       if (value != "NONE" && !value.empty()) fail(where, ": DtFixedFile is not supported (use NONE, or DtFixed)");
       continue;
     }
-    if (key.rfind("XPeriodicInc", 0) == 0 || key.rfind("YPeriodicInc", 0) == 0) {
-      if (parse_double(value, where + ": parameter " + key) != 0)
-        fail(where, ": ", key, " with a non-zero increment is not supported (only plain periodicity)");
-      (key[0] == 'X' ? p.periodic_x : p.periodic_y) = true;
+    if (auto inc = increments.find(key); inc != increments.end()) {
+      *inc->second = parse_double(value, where + ": parameter " + key);
       continue;
     }
     std::string near = nearest_name(key, all);
     fail(where, ": unknown parameter '", key, "'", near.empty() ? "" : "; did you mean '" + near + "'?");
   }
   const std::string w = doc.where(pn);
+  resolve_periodicity(given, gc.lat.dim, p);
   check_range(w, "Boundary", int(p.boundary), 1, 2);
   check_range(w, "SlipMode", int(p.slip_mode), 1, 3);
   check_range(w, "StepAlgorithm", int(p.step_algorithm), 1, 2);

@@ -1,8 +1,11 @@
 # The pipeline every example shares: gencase -> solve, with the variables users override.
-# An example's Makefile sets CASE, DP, TMAX, TOUT (and optionally THREADS, GENCASE_FLAGS) before
-# `include ../pipeline.mk`, then defines `post` (after solve) and `check` (after post).
+# An example's Makefile sets CASE, TMAX, TOUT (and optionally THREADS, GENCASE_FLAGS) before
+# `include ../pipeline.mk`, then defines `post` (after solve) and `check` (after post). An example
+# that edits the definition writes the copy to GENCASE_DEF (gencase reads it; default DEF).
 #   BOUNDARY=dbc|mdbc|mdbc-noslip|mdbc-freeslip   override the case's wall model
-#   DP=...        particle spacing          DEVICE=cpu|gpu   backend (default cpu)
+#   DP=...        particle spacing (gencase -dp DP); without it the definition's own
+#                 `definition dp`, also with DEF=my_Def.xml. RUN_DP is the run's spacing
+#   DEVICE=cpu|gpu   backend (default cpu)
 #   TMAX=...      simulated time (s)        TOUT=...         snapshot interval (s)
 #   THREADS=N     CPU threads (default: all) WORK=DIR        output folder (default out)
 #   TOUT_WINDOW=T0,T1,DT   also a snapshot every DT s from T0 to T1 (solve --tout-window)
@@ -21,6 +24,9 @@ GENCASE_FLAGS ?=
 TOUT_WINDOW ?=
 SOLVE_FLAGS ?=
 DEF      ?= $(CASE)_Def.xml
+GENCASE_DEF ?= $(DEF)
+# For Makefiles that compute with the spacing (06: its probes); read from DEF only when used.
+RUN_DP    = $(or $(DP),$(shell sed -n 's/.*<definition[^>]* dp="\([^"]*\)".*/\1/p' $(DEF) 2>/dev/null | head -n 1))
 
 CASEDIR := $(WORK)/case
 RUNDIR  := $(WORK)/run
@@ -29,7 +35,7 @@ RUNDIR  := $(WORK)/run
 all: check
 
 gencase:
-	$(BIN)/gencase $(DEF) $(CASEDIR)/$(CASE) $(if $(DP),-dp $(DP)) $(GENCASE_FLAGS)
+	$(BIN)/gencase $(GENCASE_DEF) $(CASEDIR)/$(CASE) $(if $(DP),-dp $(DP)) $(GENCASE_FLAGS)
 
 solve: gencase
 	$(BIN)/solve $(CASEDIR)/$(CASE) $(RUNDIR) --device $(DEVICE) --tmax $(TMAX) --tout $(TOUT) \

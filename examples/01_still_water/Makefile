@@ -1,13 +1,12 @@
 # Still water in a 2D tank with a 45-degree bump (the seed talk's mDBC case).
 #   make                      gencase -> solve -> partvtk, gauges -> check
 #   make BOUNDARY=dbc         override the wall model (dbc | mdbc | mdbc-noslip | mdbc-freeslip)
-#   make DP=0.02              override the particle spacing
+#   make DP=0.01              particle spacing (default: the case XML's definition dp, 0.02 m)
 #   make DEVICE=gpu           run on the GPU (default: cpu)
 #   make TMAX=2               simulated time (s)
 #   make check                compare with hydrostatics (runs everything it needs)
 #   make clean
 CASE     ?= StillWater
-DP       ?= 0.02
 TMAX     ?= 2.0
 TOUT     ?= 0.05
 

@@ -19,7 +19,7 @@
     </constantsdef>
     <mkconfig boundcount="240" fluidcount="9" />
     <geometry>
-      <definition dp="0.01" units_comment="metres (m)">
+      <definition dp="0.02" units_comment="metres (m)">
         <pointmin x="-0.05" y="0" z="-0.05" />
         <pointmax x="2.25" y="0" z="0.8" />
       </definition>

@@ -1,7 +1,7 @@
 # Transient plane Poiseuille flow, 2D, periodic in x (Morris et al. 1997), Re = 1.
 #   make                      gencase -> solve -> partvtk -> check (about 5 s on this CPU)
 #   make BOUNDARY=dbc         override the wall model (dbc | mdbc | mdbc-noslip | mdbc-freeslip)
-#   make DP=0.02              override the particle spacing
+#   make DP=0.02              particle spacing (default: the case XML's definition dp, 0.04 m)
 #   make DEVICE=gpu           run on the GPU (default: cpu)
 #   make TMAX=5               simulated time (s); the check wants >= 4 decay times (4.05 s)
 #   make check                compare with the series solution (runs everything it needs)
@@ -9,7 +9,6 @@
 # Validation run: make DP=0.02 (51 particles across, 1460 particles; TMAX 5). For dp < 0.02 raise
 # speedsound in the XML as 1/dp (the viscous time-step limit, see the XML).
 CASE     ?= Poiseuille
-DP       ?= 0.04
 TMAX     ?= 5
 TOUT     ?= 0.05
 THREADS  ?= 1

@@ -2,8 +2,9 @@
 # periodic in x, driven by a body force, started from the benchmark's inflow parabola.
 #   make                      gencase -> solve -> forces -> check
 #   make BOUNDARY=dbc         override the wall model (dbc | mdbc | mdbc-noslip | mdbc-freeslip)
-#   make DP=0.01              particle spacing: use dp = 0.41/(2n+1) (0.41/33 default, 0.41/41 = 0.01,
-#                             0.41/81, 0.41/121, 0.41/161): rows dp/2 from both plates, whole rows per period
+#   make DP=0.01              particle spacing: use dp = 0.41/(2n+1) (default: the case XML's definition
+#                             dp, 0.41/33; 0.41/41 = 0.01, 0.41/81, 0.41/121, 0.41/161): rows dp/2 from
+#                             both plates, whole rows per period
 #   make DEVICE=gpu           run on the GPU (default: cpu)
 #   make TMAX=5               simulated time (s); the check averages over its second half
 #   make SHIFTING=3           particle shifting (0 none, 1 ignore boundaries, 2 ignore fixed, 3 full),
@@ -14,7 +15,6 @@
 #   make check                compare Cd with the benchmark (runs everything it needs)
 #   make clean
 CASE     ?= Cylinder
-DP       ?= 0.0124242424242424
 TMAX     ?= 5
 TOUT     ?= 0.05
 THREADS  ?= 1
@@ -22,7 +22,7 @@ THREADS  ?= 1
 # global mk of the cylinder: mkbound 1 + 10 (fluidcount 9 + 1)
 CYL_MK  := 11
 
-# SHIFTING/SHIFTTFS/SHIFTCORR, TIC: gencase reads a copy of the definition with those parameters set.
+# SHIFTING/SHIFTTFS/SHIFTCORR, TIC: gencase reads a copy of the definition (DEF) with those parameters set.
 SHIFTING ?=
 SHIFTTFS ?= 0
 SHIFTCORR ?= 1
@@ -37,7 +37,7 @@ ifneq ($(TIC),)
 DEF_EDITS += -e 's|key="TensileControl" value="[0-9]*"|key="TensileControl" value="$(TIC)"|'
 endif
 ifneq ($(strip $(DEF_EDITS)),)
-DEF := $(WORK)/$(CASE)_Def.xml
+GENCASE_DEF = $(WORK)/$(CASE)_Def.xml
 endif
 
 include ../pipeline.mk
@@ -47,7 +47,7 @@ ifneq ($(strip $(DEF_EDITS)),)
 gencase: edited_def
 edited_def:
 	mkdir -p $(WORK)
-	sed $(DEF_EDITS) $(CASE)_Def.xml > $(DEF)
+	sed $(DEF_EDITS) $(DEF) > $(GENCASE_DEF)
 endif
 
 vtk: solve

@@ -1,7 +1,7 @@
 # 3D dam break with a box obstacle (SPHERIC Test 2, Kleefsman et al. 2005).
 #   make                      gencase -> solve -> gauges -> check
 #   make BOUNDARY=dbc         override the wall model (dbc | mdbc | mdbc-noslip | mdbc-freeslip)
-#   make DP=0.04              override the particle spacing
+#   make DP=0.04              particle spacing (default: the case XML's definition dp, 0.05 m)
 #   make DEVICE=gpu           run on the GPU (default: cpu)
 #   make TMAX=0.5             simulated time (s); 0.5 s covers the first impact on the box (P1-P4 peak
 #                             by 0.46 s) and the reservoir gauge H1 at 0.40 and 0.48 s
@@ -10,10 +10,11 @@
 #   make vtk                  also write VTK files of the snapshots (ParaView)
 #   make check                compare with the experiment (runs everything it needs)
 #   make clean
-# Default dp = 0.05 m (12 000 particles, the box 4 particles deep): the quick run. Finer runs on the
-# GPU: make DP=0.0125 DEVICE=gpu (459 857 particles) or DP=0.01 (857 428), the full set.
+# Default dp (DamBreak3D_Def.xml) = 0.05 m (12 000 particles, the box 4 particles deep): the quick
+# run. Finer runs on the GPU: make DP=0.0125 DEVICE=gpu (459 857 particles) or DP=0.01 (857 428),
+# the full set. The positions below follow the run's spacing, RUN_DP (DP, or the definition's dp),
+# which pipeline.mk defines: they are expanded when used.
 CASE     ?= DamBreak3D
-DP       ?= 0.05
 TMAX     ?= 0.5
 TOUT     ?= 0.0025
 THREADS  ?= 1
@@ -24,9 +25,9 @@ THREADS  ?= 1
 # measured height above the wet floor plus dp/2 (like with like). A probe dp/2 from two walls sees
 # at most about half a kernel of fluid, so the dry threshold is 0.1 (the default 0.5 would call it
 # dry under water; 0.3 delays the arrival by an output or more).
-PX     := $(shell awk "BEGIN{print 0.8245 + $(DP)}")
-PZ      = $(shell awk "BEGIN{print $(1) + 0.5 * $(DP)}")
-POINTS := --point $(PX),0.471,$(call PZ,0.021) --point $(PX),0.471,$(call PZ,0.061) --point $(PX),0.471,$(call PZ,0.101) --point $(PX),0.471,$(call PZ,0.141)
+PX      = $(shell awk "BEGIN{print 0.8245 + $(RUN_DP)}")
+PZ      = $(shell awk "BEGIN{print $(1) + 0.5 * $(RUN_DP)}")
+POINTS  = --point $(PX),0.471,$(call PZ,0.021) --point $(PX),0.471,$(call PZ,0.061) --point $(PX),0.471,$(call PZ,0.101) --point $(PX),0.471,$(call PZ,0.141)
 # The solver samples the same four points every time step (probes.csv), so that the check's 14 ms
 # means are time averages of the impact, not of one sample per snapshot; its dry threshold is the
 # gauges'. SOLVE_FLAGS= (empty) leaves them out: the check then reads the gauges' press.csv.
@@ -37,21 +38,25 @@ LEVELS := --level 2.638,0.5,0,0.6 --level 1.488,0.5,0,0.6 --level 0.992,0.5,0,0.
 
 # The box's drawn height (0.161 m) is rarely a lattice node (the lattice passes through z = 0): as
 # drawn, its top row would be the node at or below 0.161, e.g. 0.150 at dp = 0.0125, which puts P4
-# (0.141 m) 0.7 dp below the discretised edge instead of 0.02 m. gencase reads a copy of the
-# definition with the box drawn dp/2 taller, so that its top row is the node nearest 0.161 (0.1625
+# (0.141 m) 0.7 dp below the discretised edge instead of 0.02 m. gencase reads a copy of DEF,
+# GENCASE_DEF, with the box drawn dp/2 taller, so that its top row is the node nearest 0.161 (0.1625
 # at dp = 0.0125, 0.160 at 0.01, 0.150 at 0.025 and 0.05).
-BOX_Z := $(shell awk "BEGIN{printf \"%.9g\", 0.161 + 0.5 * $(DP)}")
-DEF := $(WORK)/$(CASE)_Def.xml
+BOX_Z   = $(shell awk "BEGIN{printf \"%.9g\", 0.161 + 0.5 * $(RUN_DP)}")
+GENCASE_DEF = $(WORK)/$(CASE)_Def.xml
 
 GENCASE_FLAGS := --no-vtk
 include ../pipeline.mk
+
+ifeq ($(RUN_DP),)
+$(error 06: no <definition dp="..."> found in $(DEF) (or give DP))
+endif
 
 .PHONY: edited_def
 gencase: edited_def
 edited_def:
 	mkdir -p $(WORK)
-	sed 's|<size x="0.161" y="0.403" z="0.161" />|<size x="0.161" y="0.403" z="$(BOX_Z)" />|' $(CASE)_Def.xml > $(DEF)
-	grep -q 'z="$(BOX_Z)"' $(DEF) || { echo "06: the box's <size> line of $(CASE)_Def.xml was not found"; exit 1; }
+	sed 's|<size x="0.161" y="0.403" z="0.161" />|<size x="0.161" y="0.403" z="$(BOX_Z)" />|' $(DEF) > $(GENCASE_DEF)
+	grep -q 'z="$(BOX_Z)"' $(GENCASE_DEF) || { echo "06: the box's <size> line of $(DEF) was not found"; exit 1; }
 
 vtk: solve
 	$(BIN)/partvtk $(RUNDIR) --out $(WORK)/vtk --quiet

@@ -111,6 +111,10 @@ TEST(GencaseNormals, BoxTank3DCornerIsDiagonal) {
 }
 
 namespace {
+// The seed's spacing, for which these checks were written: StillWater_Def.xml itself says 0.02
+// (the example's run), StillWater3D_Def.xml 0.01.
+const std::optional<double> kSeedDp = 0.01;
+
 double bump_floor(double x) {
   if (x > 0.85 && x < 1.1) return x - 0.85;
   if (x >= 1.1 && x < 1.35) return 1.35 - x;
@@ -125,7 +129,7 @@ double dist_to_tank(const Vec3d& p) {
 }
 
 void check_still_water(const std::string& file, bool three_d) {
-  GenCase gc = load_case(std::string(SPH_SOURCE_DIR) + "/examples/01_still_water/" + file, std::nullopt);
+  GenCase gc = load_case(std::string(SPH_SOURCE_DIR) + "/examples/01_still_water/" + file, kSeedDp);
   Generated g = generate(gc, three_d ? "StillWater3D" : "StillWater");
   const auto& pa = g.file.particles;
   const double dp = g.cd.constants.dp;
@@ -156,7 +160,7 @@ void check_still_water(const std::string& file, bool three_d) {
 }  // namespace
 
 TEST(GencaseNormals, SeedBumpInclinedPlaneMatchesAnalytic) {
-  GenCase gc = load_case(std::string(SPH_SOURCE_DIR) + "/examples/01_still_water/StillWater_Def.xml", std::nullopt);
+  GenCase gc = load_case(std::string(SPH_SOURCE_DIR) + "/examples/01_still_water/StillWater_Def.xml", kSeedDp);
   Generated g = generate(gc, "StillWater");
   const auto& pa = g.file.particles;
   const double dp = g.cd.constants.dp, h = g.cd.constants.h;

@@ -107,7 +107,7 @@ void check_periodic_seams(GenCase& gc, const Parameters& p, const Bounds& extent
     if (extent.lo[a] < p.domain_min[a] - tol || extent.hi[a] > p.domain_max[a] + tol)
       fail(where, ": periodic axis ", x, ": the particles reach ", x, " = ", len(extent.lo[a]), " .. ",
            len(extent.hi[a]), ", outside the simulation domain ", len(p.domain_min[a]), " .. ", len(p.domain_max[a]),
-           " (the solver would wrap them into the period, onto or next to others); ", advice);
+           " (on a periodic axis every particle must lie in the period); ", advice);
     const Coincident c = coincident_images(lat, seam_shift(p, a));
     if (c.count > 0)
       fail(where, ": periodic axis ", x, ": ", c.count, " particles lie closer than dp/2 to the image of another ",

@@ -26,7 +26,7 @@ CellGrid backend_cell_grid(const PhysicsParams& p, int reach) {
                                     ok, reach, p.periodic_incs);
   if (!ok) {
     const double support = 2.0 * double(p.h), lx = p.domain_max.x - p.domain_min.x;
-    const bool short_x = p.periodic_x && !(lx >= support * (1 - 1e-9));
+    const bool short_x = p.periodic_x && !(lx >= support * (1 - 1e-6));
     fail("the periodic ", short_x ? "x" : "y", " axis of the simulation domain is ",
          short_x ? lx : p.domain_max.y - p.domain_min.y, " m long; it must be at least one kernel support (2h = ",
          support, " m)");

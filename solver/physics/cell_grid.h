@@ -133,9 +133,9 @@ inline CellGrid make_cell_grid(const Vec3d& dmin, const Vec3d& dmax, double supp
     }
     g.periodic[a] = per[a];
     if (per[a]) {
-      // One support, up to the rounding of a length computed from coordinates (a period of
-      // exactly 2h); a pair that the shortfall could hide lies at the cut-off, where W = 0.
-      if (!(len >= support * (1 - 1e-9))) ok = false;
+      // One support, up to float rounding (the backends hold h in float; a period of exactly
+      // 2h): a pair that the shortfall could hide lies at the cut-off, where W = 0.
+      if (!(len >= support * (1 - 1e-6))) ok = false;
       const int n = int(floor(len / cell));
       g.nc[a] = n < reach ? reach : n;  // a period of exactly 2h may round to reach - 1 cells
       g.cell_size[a] = len / g.nc[a];

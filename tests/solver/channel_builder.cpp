@@ -1,5 +1,6 @@
 #include "channel_builder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -7,16 +8,16 @@ namespace sph::test {
 
 // A periodic channel: tank_builder's periodic floor, plus a ceiling of the same layers above
 // z = L; normals n = (interface point) - x_b with the interfaces at z = 0 and z = L.
-BuiltCase build_channel(int across, SlipMode slip, double tmax, double tout) {
+BuiltCase build_channel(int across, SlipMode slip, double tmax, double tout, const ChannelShape& shape) {
   TankSpec s;
   s.dim = 2;
   s.dp = kChannelL / across;
-  s.hdp = 1.3;
-  s.length = 8 * s.dp;  // >= 6h = 7.8 dp: three cells of 2h along the period
+  s.hdp = shape.hdp;
+  s.length = shape.length_dp * s.dp;
   s.height = kChannelL;
   s.fluid_length = s.length;
   s.fluid_height = kChannelL;
-  s.layers = 3;
+  s.layers = std::max(3, int(std::ceil(2 * shape.hdp)));  // walls at least 2h thick
   s.periodic_x = true;
   s.speedsound = 10;  // 100 v_max
   s.gravity = {kChannelF, 0, 0};
@@ -67,6 +68,46 @@ BuiltCase build_channel(int across, SlipMode slip, double tmax, double tout) {
   }
   bc.cd.particle_count = all.size();
   bc.cd.has_normals = true;
+  return bc;
+}
+
+BuiltCase build_film_3d(int inc_y_dp, bool new_mdbc, bool twice) {
+  TankSpec s;
+  s.dim = 3;
+  s.dp = 0.01;
+  s.hdp = 1.3;
+  const double period = 8 * s.dp, inc = inc_y_dp * s.dp;
+  s.length = twice ? 2 * period : period;
+  s.width = 6 * s.dp;
+  s.height = 8 * s.dp;
+  s.fluid_length = s.length;
+  s.fluid_width = s.width;
+  s.fluid_height = s.height;
+  s.periodic_x = s.periodic_y = true;
+  s.gravity = {0.05 * 9.81, 0, -9.81};
+  s.speedsound = 6;  // 10 times the film's speed
+  s.domain_top = 3 * s.height;
+  BuiltCase bc = build_tank(s, [&](CaseDescription& cd) {
+    Parameters& p = cd.parameters;
+    if (!twice) p.periodic_x_inc = {0, inc, 0};
+    if (new_mdbc) {
+      p.boundary = BoundaryMethod::MDBC;
+      p.slip_mode = SlipMode::NoSlip;
+    }
+  });
+  ParticleArrays& p = bc.particles;
+  p.normal.assign(p.size(), Vec3f{});
+  const double kPi = 3.14159265358979323846;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec3d& x = p.pos[i];
+    if (p.type[i] == uint8_t(ParticleType::Fluid)) {
+      const double y = x.x < period ? x.y : x.y + inc;
+      p.vel[i].x = float(0.5 + 0.1 * std::sin(2 * kPi * y / s.width));
+    } else if (new_mdbc) {
+      p.normal[i] = Vec3f(0, 0, float(-x.z));
+    }
+  }
+  bc.cd.has_normals = new_mdbc;
   return bc;
 }
 

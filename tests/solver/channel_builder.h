@@ -9,7 +9,22 @@ namespace sph::test {
 
 constexpr double kChannelL = 1.0, kChannelNu = 0.1, kChannelF = 0.08;
 
+// The period and the smoothing length, in dp.
+struct ChannelShape {
+  int length_dp = 8;  // >= 6h = 7.8 dp: three cells of 2h along the period
+  double hdp = 1.3;
+};
+
 // `across` fluid particles between the walls; the case runs to `tmax` with snapshots every `tout`.
-BuiltCase build_channel(int across, SlipMode slip, double tmax, double tout);
+BuiltCase build_channel(int across, SlipMode slip, double tmax, double tout, const ChannelShape& shape = {});
+
+// A 3D film on a floor, periodic in y (6 dp) and in x (8 dp, or 16 dp with `twice`), 8 dp
+// deep, driven along x by a body force of 0.05 g (the gravity's x component), started at
+// u = 0.5 + 0.1 sin(2 pi y / 6 dp) m/s along x, so that it shears and crosses the x seam within
+// a few hundred steps (c0 = 6 m/s). With XPeriodicIncY = inc_y_dp dp the seam joins (x + L, y -
+// inc) to (x, y); the plain periodic film twice as long (`twice`, no increment), whose second
+// half starts with the field moved accordingly, u(x, y) = u(x - L, y + inc), is the same flow.
+// DBC floor, or the new mDBC no-slip with normals to the interface z = 0.
+BuiltCase build_film_3d(int inc_y_dp, bool new_mdbc, bool twice = false);
 
 }  // namespace sph::test

@@ -100,6 +100,18 @@ TEST(CpuVsGpu, PoiseuilleNewMdbcNoSlip) {
 TEST(CpuVsGpu, PoiseuilleNewMdbcFreeSlip) {
   expect_same_fields("Poiseuille, new mDBC free-slip", build_channel(25, SlipMode::FreeSlip, 1.0, 0.5));
 }
+// Periodic axes down to one kernel support: the channel's period of 2h (cells visited through
+// several images); a 3D sheared film with the periodic increment XPeriodicIncY (the walk once per
+// side of the seam; 3D: cells of h, 8 dp = 3.1 h along x), DBC and new mDBC.
+TEST(CpuVsGpu, PoiseuillePeriodOfOneKernelSupport) {
+  expect_same_fields("Poiseuille, period 2h", build_channel(25, SlipMode::NoSlip, 1.0, 0.5, {4, 2.0}));
+}
+TEST(CpuVsGpu, Film3DPeriodicIncrementDbc) {
+  expect_same_fields("film 3D, XPeriodicIncY, DBC", build_film_3d(3, false));
+}
+TEST(CpuVsGpu, Film3DPeriodicIncrementNewMdbc) {
+  expect_same_fields("film 3D, XPeriodicIncY, new mDBC", build_film_3d(3, true));
+}
 // Moving walls (rotation) and the exclusion path (flagged on upload and by an integrator).
 TEST(CpuVsGpu, RockingTankWithExclusions) {
   expect_same_fields("rocking tank", rocking_tank_with_exclusions_case(), 3);

@@ -29,20 +29,20 @@ class CellList {
   template <class Fn>
   void for_each_neighbour(const Vec3d& xi, const Vec3d* pos, double support2, Fn&& fn) const {
     if (grid_.inc_axis < 0) {
-      walk_seam_class(xi, 0, false, pos, support2, fn);
+      walk_seam_class<false>(xi, 0, pos, support2, fn);
       return;
     }
     for (int k = grid_.seam_class_lo(); k <= grid_.seam_class_hi(); ++k)
-      walk_seam_class(grid_.seam_query(xi, k), k, true, pos, support2, fn);
+      walk_seam_class<true>(grid_.seam_query(xi, k), k, pos, support2, fn);
   }
 
   // near[c] = 1 when cell c or a cell of its stencil has flag[cell] != 0.
   void dilate(const std::vector<uint8_t>& flag, std::vector<uint8_t>& near) const;
 
-  // The stencil around q; with `filtered`, only the cells of seam class k along the increment
-  // axis (cell_grid.h).
-  template <class Fn>
-  void walk_seam_class(const Vec3d& q, int k, bool filtered, const Vec3d* pos, double support2, Fn& fn) const {
+  // The stencil around q; Filtered: only the cells of seam class k along the increment axis
+  // (cell_grid.h). Unfiltered, the plain walk with nothing added.
+  template <bool Filtered, class Fn>
+  void walk_seam_class(const Vec3d& q, int k, const Vec3d* pos, double support2, Fn& fn) const {
     const CellGrid& g = grid_;
     const int c0 = g.coord(q.x, 0), c1 = g.dim == 3 ? g.coord(q.y, 1) : 0, c2 = g.coord(q.z, 2);
     const int ylo = g.dim == 3 ? -1 : 0, yhi = g.dim == 3 ? 1 : 0;
@@ -54,11 +54,11 @@ class CellList {
         int ny = 0;
         double sy = 0;
         if (g.dim == 3 && !g.neighbour_coord(c1, oy, 1, ny, sy)) continue;
-        if (filtered && !g.in_seam_class(1, sy, k)) continue;
+        if (Filtered && !g.in_seam_class(1, sy, k)) continue;
         const Vec3d xr{q.x, q.y - sy, q.z - sz};
         const bool wraps = g.periodic[0] && (c0 == 0 || c0 == g.nc[0] - 1);
         if (!wraps) {  // the three x cells of a row are contiguous in the sorted arrays
-          if (filtered && g.inc_axis == 0 && k != 0) continue;
+          if (Filtered && g.inc_axis == 0 && k != 0) continue;
           const int lo = c0 > 0 ? c0 - 1 : 0, hi = c0 + 1 < g.nc[0] ? c0 + 1 : g.nc[0] - 1;
           scan(cell_begin_[g.index(lo, ny, nz)], cell_begin_[g.index(hi, ny, nz) + 1], xr, pos, support2, fn);
           continue;
@@ -67,7 +67,7 @@ class CellList {
           int nx;
           double sx;
           if (!g.neighbour_coord(c0, ox, 0, nx, sx)) continue;
-          if (filtered && !g.in_seam_class(0, sx, k)) continue;
+          if (Filtered && !g.in_seam_class(0, sx, k)) continue;
           const int cell = g.index(nx, ny, nz);
           const Vec3d xs{xr.x - sx, xr.y, xr.z};
           scan(cell_begin_[cell], cell_begin_[cell + 1], xs, pos, support2, fn);

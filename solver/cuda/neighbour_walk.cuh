@@ -12,12 +12,12 @@
 
 namespace sph {
 
-// The stencil around the query (cell c, offset oi); with `filtered`, only the cells of seam
-// class k along the increment axis (cell_grid.h).
-template <class Fn>
+// The stencil around the query (cell c, offset oi); Filtered: only the cells of seam class k
+// along the increment axis (cell_grid.h). Unfiltered, the plain walk with nothing added.
+template <bool Filtered, class Fn>
 SPH_HD SPH_INLINE void walk_seam_class(const CellGrid& g, const uint32_t* __restrict__ start,
                                        const float4* __restrict__ pos, const CellCoord& c, const Vec3f& oi,
-                                       float support2, Fn& fn, const uint8_t* fluid_cells, int k, bool filtered) {
+                                       float support2, Fn& fn, const uint8_t* fluid_cells, int k) {
   const float csx = float(g.cell_size.x), csy = float(g.cell_size.y), csz = float(g.cell_size.z);
   const int reach = g.reach, ylo = g.dim == 3 ? -reach : 0, yhi = g.dim == 3 ? reach : 0;
   // Cells first..last (consecutive x) of row (ny, nz); the first lies kx cells from c along x.
@@ -50,14 +50,14 @@ SPH_HD SPH_INLINE void walk_seam_class(const CellGrid& g, const uint32_t* __rest
       int ny = 0;
       double sy = 0;
       if (g.dim == 3 && !g.neighbour_coord(c.y, oy, 1, ny, sy)) continue;
-      if (filtered && !g.in_seam_class(1, sy, k)) continue;
+      if (Filtered && !g.in_seam_class(1, sy, k)) continue;
       const float ys = oi.y - float(oy) * csy;
       int first = -1, last = -1, kfirst = 0;
       for (int ox = -reach; ox <= reach; ++ox) {
         int nx;
         double sx;
         if (!g.neighbour_coord(c.x, ox, 0, nx, sx)) continue;
-        if (filtered && !g.in_seam_class(0, sx, k)) continue;
+        if (Filtered && !g.in_seam_class(0, sx, k)) continue;
         if (first >= 0 && nx == last + 1) {
           last = nx;
           continue;
@@ -86,14 +86,14 @@ SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __r
                                           const float4* __restrict__ pos, const CellCoord& c, const Vec3f& oi,
                                           float support2, Fn&& fn, const uint8_t* fluid_cells = nullptr) {
   if (g.inc_axis < 0) {
-    walk_seam_class(g, start, pos, c, oi, support2, fn, fluid_cells, 0, false);
+    walk_seam_class<false>(g, start, pos, c, oi, support2, fn, fluid_cells, 0);
     return;
   }
   const Vec3d o = cell_origin(g, c);
   const Vec3d x{o.x + double(oi.x), o.y + double(oi.y), o.z + double(oi.z)};
   for (int k = -1; k <= 1; ++k) {
     if (k == 0) {
-      walk_seam_class(g, start, pos, c, oi, support2, fn, fluid_cells, 0, true);
+      walk_seam_class<true>(g, start, pos, c, oi, support2, fn, fluid_cells, 0);
       continue;
     }
     const Vec3d q = g.seam_query(x, k);
@@ -107,7 +107,7 @@ SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __r
       cq.y = c.y;
       off.y = oi.y;
     }
-    walk_seam_class(g, start, pos, cq, off, support2, fn, fluid_cells, k, true);
+    walk_seam_class<true>(g, start, pos, cq, off, support2, fn, fluid_cells, k);
   }
 }
 

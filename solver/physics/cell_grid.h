@@ -1,5 +1,5 @@
 #pragma once
-// Geometry of the cell list (docs/DESIGN.md, neighbour search): cells at least 2h / reach wide over
+// Geometry of the cell list (solver/README.md, "Periodic x/y"): cells at least 2h / reach wide over
 // the simulation domain, so that every neighbour of a particle lies within `reach` cells of its
 // own along each axis. Reach 1 (cells of 2h, the CPU's): its cell or the adjacent ones (3x3 in
 // 2D x-z, 3x3x3 in 3D). Reach 2 (cells of h, the GPU's in 3D): a 5x5x5 stencil with 0.58 of the

@@ -193,7 +193,9 @@ void CpuBackend::move_boundaries(const MotionStep* motions, int motion_count) {
     if (type_[i] != uint8_t(ParticleType::Moving)) continue;
     const int slot = motion_slot(i);
     if (slot < 0 || slot >= motion_count) continue;
-    pos_[i] = motion_apply(motions[slot], pos_[i]);
+    // Wrapped into the period, as the fluid is (a wall sliding along a periodic axis leaves it;
+    // the CUDA backend wraps at its next sort).
+    pos_[i] = grid_.wrapped(motion_apply(motions[slot], pos_[i]));
     vel_[i] = Vec3f(motion_velocity(motions[slot], pos_[i]));
   }
 }

@@ -5,8 +5,67 @@
 
 namespace sph::test {
 
-// A periodic channel: tank_builder's periodic floor, plus a ceiling of the same layers above
-// z = L; normals n = (interface point) - x_b with the interfaces at z = 0 and z = L.
+namespace {
+
+// The plates of a periodic channel of gap `gap` from tank_builder's periodic floor: the floor's
+// layers stay and a ceiling of the same layers is added above z = gap (type `top_type`; a moving
+// ceiling gets mk `top_mk`, mkbound 1 and motion 0, a fixed one the floor's mk). Normals
+// n = (interface point) - x_b with the interfaces at z = 0 and z = gap. Boundary particles
+// first (floor, ceiling), then the fluid, with the mk blocks to match.
+void add_ceiling(BuiltCase& bc, const TankSpec& s, double gap, ParticleType top_type, uint16_t top_mk) {
+  const double dp = s.dp;
+  ParticleArrays in = bc.particles, all;
+  std::vector<size_t> bound, fluid;
+  for (size_t i = 0; i < in.size(); ++i) (in.type[i] == uint8_t(ParticleType::Fluid) ? fluid : bound).push_back(i);
+  auto push = [&](const Vec3d& x, float rho, uint8_t type, uint16_t mk, const Vec3f& n) {
+    all.id.push_back(uint32_t(all.id.size()));
+    all.pos.push_back(x);
+    all.vel.push_back({});
+    all.rho.push_back(rho);
+    all.type.push_back(type);
+    all.mk.push_back(mk);
+    all.normal.push_back(n);
+  };
+  const float rho0 = float(bc.cd.constants.rho0);
+  for (size_t i : bound) push(in.pos[i], rho0, in.type[i], in.mk[i], Vec3f(0, 0, float(-in.pos[i].z)));
+  const size_t nfloor = all.size();
+  const bool moving = top_type != ParticleType::Fixed;
+  const uint16_t mk = moving ? top_mk : in.mk[bound[0]];
+  const int nx = int(std::lround(s.length / dp));
+  for (int k = 0; k < s.layers; ++k)
+    for (int ix = 0; ix < nx; ++ix) {
+      const Vec3d x{(ix + 0.5) * dp, 0, gap + (k + 0.5) * dp};
+      push(x, rho0, uint8_t(top_type), mk, Vec3f(0, 0, float(gap - x.z)));
+    }
+  const size_t nb = all.size();
+  for (size_t i : fluid) push(in.pos[i], rho0, in.type[i], in.mk[i], Vec3f{});
+  bc.particles = all;
+  for (MkBlock& b : bc.cd.mk_blocks) {
+    if (b.type == ParticleType::Fluid) {
+      b.begin = nb;
+    } else {
+      b.begin = 0;
+      b.count = moving ? nfloor : nb;
+    }
+  }
+  if (moving) {
+    MkBlock m;
+    m.mk = top_mk;
+    m.type = top_type;
+    m.local = 1;
+    m.begin = nfloor;
+    m.count = nb - nfloor;
+    m.motion = 0;
+    bc.cd.mk_blocks.insert(bc.cd.mk_blocks.begin() + 1, m);
+  }
+  bc.cd.particle_count = all.size();
+  bc.cd.has_normals = true;
+}
+
+}  // namespace
+
+// A periodic channel: tank_builder's periodic floor, plus a fixed ceiling of the same layers
+// above z = L.
 BuiltCase build_channel(int across, SlipMode slip, double tmax, double tout) {
   TankSpec s;
   s.dim = 2;
@@ -33,40 +92,43 @@ BuiltCase build_channel(int across, SlipMode slip, double tmax, double tout) {
     p.time_max = tmax;
     p.time_out = tout;
   });
-  const double dp = s.dp;
-  ParticleArrays in = bc.particles, all;
-  std::vector<size_t> bound, fluid;
-  for (size_t i = 0; i < in.size(); ++i) (in.type[i] == uint8_t(ParticleType::Fluid) ? fluid : bound).push_back(i);
-  auto push = [&](const Vec3d& x, float rho, uint8_t type, uint16_t mk, const Vec3f& n) {
-    all.id.push_back(uint32_t(all.id.size()));
-    all.pos.push_back(x);
-    all.vel.push_back({});
-    all.rho.push_back(rho);
-    all.type.push_back(type);
-    all.mk.push_back(mk);
-    all.normal.push_back(n);
-  };
-  const float rho0 = float(bc.cd.constants.rho0);
-  for (size_t i : bound) push(in.pos[i], rho0, in.type[i], in.mk[i], Vec3f(0, 0, float(-in.pos[i].z)));
-  const int nx = int(std::lround(s.length / dp));
-  for (int k = 0; k < s.layers; ++k)
-    for (int ix = 0; ix < nx; ++ix) {
-      const Vec3d x{(ix + 0.5) * dp, 0, kChannelL + (k + 0.5) * dp};
-      push(x, rho0, uint8_t(ParticleType::Fixed), in.mk[bound[0]], Vec3f(0, 0, float(kChannelL - x.z)));
-    }
-  const size_t nb = all.size();
-  for (size_t i : fluid) push(in.pos[i], rho0, in.type[i], in.mk[i], Vec3f{});
-  bc.particles = all;
-  for (MkBlock& b : bc.cd.mk_blocks) {
-    if (b.type == ParticleType::Fluid) {
-      b.begin = nb;
-    } else {
-      b.begin = 0;
-      b.count = nb;
-    }
-  }
-  bc.cd.particle_count = all.size();
-  bc.cd.has_normals = true;
+  add_ceiling(bc, s, kChannelL, ParticleType::Fixed, 0);
+  return bc;
+}
+
+// The same channel without a body force and with the ceiling sliding along the period.
+BuiltCase build_couette(int across, SlipMode slip, double tmax, double tout) {
+  TankSpec s;
+  s.dim = 2;
+  s.dp = kCouetteGap / across;
+  s.coefh = 1;           // h = sqrt(2) dp
+  s.length = 10 * s.dp;  // >= 6h = 8.5 dp: three cells of 2h along the period
+  s.height = kCouetteGap;
+  s.fluid_length = s.length;
+  s.fluid_height = kCouetteGap;
+  s.layers = 3;
+  s.periodic_x = true;
+  s.speedsound = 100 * kCouetteU;
+  s.gravity = {0, 0, 0};
+  s.hydrostatic_boundary = false;
+  s.domain_top = kCouetteGap + 5 * s.dp;
+  BuiltCase bc = build_tank(s, [&](CaseDescription& cd) {
+    Parameters& p = cd.parameters;
+    p.visco_treatment = ViscoTreatment::Laminar;
+    p.visco = kCouetteNu;
+    p.visco_bound_factor = 1;
+    p.density_dt = DensityDiffusion::Molteni;
+    p.boundary = BoundaryMethod::MDBC;
+    p.slip_mode = slip;
+    p.time_max = tmax;
+    p.time_out = tout;
+  });
+  add_ceiling(bc, s, kCouetteGap, ParticleType::Moving, 12);
+  MotionSegment slide;
+  slide.kind = MotionKind::Rect;
+  slide.start = 0;
+  slide.velocity = {kCouetteU, 0, 0};
+  bc.cd.motions = {Motion{1, {slide}}};
   return bc;
 }
 

@@ -1,7 +1,7 @@
 // Motions: the piston stroke against the worked values of waves_piston.md (Biesel transfer
 // function); velocities and accelerations of every motion against finite differences of its
 // position; the per-step rigid increments reproduce the absolute motion; moving DBC walls in a
-// run follow their motion.
+// run follow their motion; a wall sliding along a periodic axis stays in the period.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +11,7 @@
 #include "solver/run/motion_driver.h"
 #include "solver/run/output.h"
 #include "solver/run/simulation.h"
+#include "channel_builder.h"
 #include "tank_builder.h"
 
 namespace sph::test {
@@ -246,6 +247,39 @@ TEST(Motion, MovingWallFollowsPistonInARun) {
     ++checked;
   }
   EXPECT_EQ(checked, moved.size());
+  EXPECT_EQ(sum.excluded, 0u);
+}
+
+// The Couette channel's upper plate slides along x (periodic) at U: after it has moved 1.25 dp
+// its last column has crossed x = L. Every moving particle must be back inside [0, L) at
+// x0 + U t wrapped (the CPU backend once left them outside, clamped into the edge cells, where
+// the fluid in the interior cells no longer saw them: tests/mdbc_e2e's Couette then read 6 %).
+TEST(Motion, WallSlidingAlongAPeriodStaysInIt) {
+  const double dp = kCouetteGap / 25, tmax = 1.25 * dp / kCouetteU;
+  const BuiltCase bc = build_couette(25, SlipMode::NoSlip, tmax, tmax);
+  const std::string dir = scratch_dir("sliding_wall");
+  RunOptions o;
+  o.case_path = write_case(bc, dir + "/case", "couette");
+  o.out_dir = dir + "/out";
+  o.device = "cpu";
+  o.quiet = true;
+  o.threads = 1;
+  const RunSummary sum = run_simulation(o);
+  const ParticleFile f = read_particle_file(snapshot_path(o.out_dir, sum.last_part));
+  const double L = bc.cd.parameters.domain_max.x - bc.cd.parameters.domain_min.x, t = f.info.time;
+  size_t checked = 0, crossed = 0;
+  for (size_t i = 0; i < f.particles.size(); ++i) {
+    if (f.particles.type[i] != uint8_t(ParticleType::Moving)) continue;
+    const double x = f.particles.pos[i].x, x0 = bc.particles.pos[f.particles.id[i]].x;
+    EXPECT_GE(x, 0.0);
+    EXPECT_LT(x, L);
+    const double unwrapped = x0 + kCouetteU * t;
+    crossed += unwrapped >= L;
+    EXPECT_NEAR(x, unwrapped >= L ? unwrapped - L : unwrapped, 1e-9 * L);
+    ++checked;
+  }
+  EXPECT_EQ(checked, size_t(3 * 10));  // 3 layers of the 10 columns of the period
+  EXPECT_EQ(crossed, size_t(3));       // the last column
   EXPECT_EQ(sum.excluded, 0u);
 }
 

@@ -247,6 +247,77 @@ PoiseuilleResult run_poiseuille(const E2eOptions& o, int across, double t_end_ov
   return res;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Morris et al. (1997): plates at z = 0 (fixed) and z = gap (moving at U from t = 0), fluid at rest.
+double couette_series(double z, double t, double gap, double U, double nu) {
+  double v = U * z / gap;
+  for (int n = 1; n <= 400; ++n) {
+    const double decay = std::exp(-double(n) * n * kPi * kPi * nu * t / (gap * gap));
+    if (decay < 1e-17) break;
+    v += 2 * U / (kPi * n) * (n % 2 ? -1.0 : 1.0) * std::sin(n * kPi * z / gap) * decay;
+  }
+  return v;
+}
+
+CouetteResult run_couette(const E2eOptions& o, int across, double t_end_over_tau) {
+  CouetteResult res;
+  res.across = across;
+  const double d = kCouetteGap, U = kCouetteU, nu = kCouetteNu, tau = d * d / (kPi * kPi * nu);
+  const SlipMode slip = o.boundary == "mdbc-freeslip" ? SlipMode::FreeSlip
+                        : o.boundary == "mdbc"        ? SlipMode::VelZero
+                                                      : SlipMode::NoSlip;
+  const BuiltCase bc = build_couette(across, slip, t_end_over_tau * tau, 0.05 * tau);
+  const std::string dir = work_dir(o, "couette");
+  res.run = solve(write_case(bc, dir + "/case", "couette"), dir + "/out", o);
+  const double dp = bc.cd.constants.dp, off = kCouetteWallOffsetDp * dp;
+  // The series with both walls `off` inside the interfaces (the limit's reference).
+  auto shifted = [&](double z, double t) {
+    if (z <= off) return 0.0;
+    if (z >= d - off) return U;
+    return couette_series(z - off, t, d - 2 * off, U, nu);
+  };
+  auto measure = [&](const ParticleFile& f, double& l2, double& limit) {
+    const auto r = rows(f.particles, dp);
+    double e2 = 0, l2lim = 0;
+    for (auto& kv : r) {
+      const double ref = couette_series(kv.second.z, f.info.time, d, U, nu);
+      e2 += (kv.second.vx - ref) * (kv.second.vx - ref);
+      l2lim += (shifted(kv.second.z, f.info.time) - ref) * (shifted(kv.second.z, f.info.time) - ref);
+    }
+    l2 = std::sqrt(e2 / double(r.size())) / U;
+    limit = std::sqrt(l2lim / double(r.size())) / U;
+    return r;
+  };
+  for (double want : {0.1, 0.25, 0.5, 1.0}) {
+    if (want > t_end_over_tau + 1e-9) break;
+    const ParticleFile f = part(res.run, int(std::lround(want / 0.05)));
+    double l2, lim;
+    measure(f, l2, lim);
+    res.t_over_tau.push_back(f.info.time / tau);
+    res.l2.push_back(l2);
+    res.limit.push_back(lim);
+  }
+  const ParticleFile last = part(res.run, res.run.last_part);
+  const double t = last.info.time;
+  const auto r = measure(last, res.end_l2, res.end_limit);
+  res.end_t_over_tau = t / tau;
+  res.bottom_row_err = (r.begin()->second.vx - couette_series(r.begin()->second.z, t, d, U, nu)) / U;
+  res.top_row_err = (r.rbegin()->second.vx - couette_series(r.rbegin()->second.z, t, d, U, nu)) / U;
+  // Least-squares line through the rows' velocity less the series' decaying part.
+  double sz = 0, sv = 0, szz = 0, szv = 0;
+  for (auto& kv : r) {
+    const double z = kv.second.z, v = kv.second.vx - (couette_series(z, t, d, U, nu) - U * z / d);
+    sz += z;
+    sv += v;
+    szz += z * z;
+    szv += z * v;
+  }
+  const double n = double(r.size()), slope = (n * szv - sz * sv) / (n * szz - sz * sz), icpt = (sv - slope * sz) / n;
+  res.wall_lo_dp = (-icpt / slope) / dp;
+  res.wall_hi_dp = (d - (U - icpt) / slope) / dp;
+  return res;
+}
+
 bool channel_restart_is_bitwise(const E2eOptions& o) {
   const SlipMode slip = o.boundary == "mdbc" ? SlipMode::VelZero : SlipMode::NoSlip;
   const BuiltCase bc = build_channel(25, slip, 0.3, 0.1);

@@ -51,6 +51,28 @@ struct PoiseuilleResult {
 };
 PoiseuilleResult run_poiseuille(const E2eOptions& o, int across, double t_end_over_tau);
 
+// Start-up Couette flow (issue 28; tests/solver/channel_builder.h: gap d = 0.1 m, the upper plate
+// a moving boundary sliding along the period at U = 0.01 m/s from t = 0, nu = 1e-3 m^2/s, Re = 1,
+// decay time tau = d^2/(pi^2 nu)) against the series solution (Morris et al. 1997;
+// examples/07_couette/reference_couette.md). The error is the L2 (RMS over the particle rows) of
+// the row velocity minus the series, relative to U. Its limit at each time is the same norm for
+// the series of the gap with both walls kCouetteWallOffsetDp dp inside the interfaces: what a
+// no-slip wall acting that far from its interface costs (DualSPHysics 5.4's 0.46 % on this case at
+// 25 across is about 0.2 dp; DBC and SlipMode 1 act about 0.5 dp behind the interface).
+constexpr double kCouetteWallOffsetDp = 0.2;
+struct CouetteResult {
+  RunInfo run;
+  int across = 0;                        // fluid particles across the gap
+  double end_t_over_tau = 0, end_l2 = 0, end_limit = 0;  // at the last snapshot
+  std::vector<double> t_over_tau, l2, limit;            // transient: t/tau = 0.1, 0.25, 0.5, 1
+  double top_row_err = 0, bottom_row_err = 0;           // last snapshot: (row - series) / U, next to each wall
+  double wall_lo_dp = 0, wall_hi_dp = 0;  // effective walls: where the straight line fitted to the last
+                                          // profile (its decaying part removed) is 0 and U, as offsets
+                                          // from the interfaces in dp (+: into the fluid)
+};
+double couette_series(double z, double t, double gap, double U, double nu);
+CouetteResult run_couette(const E2eOptions& o, int across, double t_end_over_tau);
+
 // The channel run to 0.3 s, and again from its snapshot at 0.1 s: true when the last snapshots
 // are byte for byte the same (mDBC state: boundary density, boundmode, tangential velocity).
 bool channel_restart_is_bitwise(const E2eOptions& o);

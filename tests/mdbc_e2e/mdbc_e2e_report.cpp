@@ -13,14 +13,14 @@ int main(int argc, char** argv) {
   E2eOptions o;
   int across = 25;
   double tend = 6.0;
-  app.add_option("case", which, "still_water | poiseuille | beach | mixed")->required()
-      ->check(CLI::IsMember({"still_water", "poiseuille", "beach", "mixed"}));
+  app.add_option("case", which, "still_water | poiseuille | couette | beach | mixed")->required()
+      ->check(CLI::IsMember({"still_water", "poiseuille", "couette", "beach", "mixed"}));
   app.add_option("--boundary", o.boundary, "dbc | mdbc | mdbc-noslip | mdbc-freeslip (not for mixed)");
   app.add_option("--dp", o.dp, "particle spacing (0: the case's)");
-  app.add_option("--tmax", o.tmax, "simulated time (0: the case's; poiseuille uses --tau)");
+  app.add_option("--tmax", o.tmax, "simulated time (0: the case's; poiseuille and couette use --tau)");
   app.add_option("--threads", o.threads, "OpenMP threads");
-  app.add_option("--across", across, "poiseuille: particles across the channel");
-  app.add_option("--tau", tend, "poiseuille: end time in decay times");
+  app.add_option("--across", across, "poiseuille, couette: particles across the channel");
+  app.add_option("--tau", tend, "poiseuille, couette: end time in decay times");
   CLI11_PARSE(app, argc, argv);
   o.work = "report_" + which + "_" + o.boundary;
   try {
@@ -39,6 +39,16 @@ int main(int argc, char** argv) {
                   100 * r.plug_spread, 100 * r.plug_vs_ft);
       for (size_t k = 0; k < r.t_over_tau.size(); ++k)
         std::printf(" t/tau=%.3f err %.2f%%", r.t_over_tau[k], 100 * r.centre_err[k]);
+      std::printf("\n");
+    } else if (which == "couette") {
+      const CouetteResult r = run_couette(o, across, tend);
+      std::printf("couette %s (%d across, %.2f tau): steps %llu wall %.1f s excluded %llu | L2 %.3f%% U (limit %.3f%%) "
+                  "| rows at the walls %+.2f%% fixed %+.2f%% moving | effective walls %+.3f %+.3f dp | transient:",
+                  o.boundary.c_str(), across, r.end_t_over_tau, (unsigned long long)r.run.steps, r.run.wall,
+                  (unsigned long long)r.run.excluded, 100 * r.end_l2, 100 * r.end_limit, 100 * r.bottom_row_err,
+                  100 * r.top_row_err, r.wall_lo_dp, r.wall_hi_dp);
+      for (size_t k = 0; k < r.t_over_tau.size(); ++k)
+        std::printf(" t/tau=%.3f L2 %.3f%% (limit %.3f%%)", r.t_over_tau[k], 100 * r.l2[k], 100 * r.limit[k]);
       std::printf("\n");
     } else if (which == "beach") {
       const BeachResult r = run_beach(o);

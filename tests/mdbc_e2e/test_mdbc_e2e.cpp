@@ -42,6 +42,37 @@ TEST(MdbcE2e, PoiseuilleNoSlipFollowsTheSeries) {
   for (size_t k = 0; k < r.centre_err.size(); ++k) EXPECT_LT(r.centre_err[k], 0.03) << "t/tau = " << r.t_over_tau[k];
 }
 
+// Start-up Couette flow with the upper plate a moving boundary (issue 28). The limit at each time
+// is the error of no-slip walls acting 0.2 dp inside the interfaces (e2e_cases.h).
+void print_couette(const char* what, const CouetteResult& r) {
+  std::printf("Couette (%s, %d across): %llu steps, %.1f s wall; L2 %.3f%% of U at %.2f tau (limit %.3f%%); rows "
+              "next to the walls %+.2f%% (fixed), %+.2f%% (moving); effective walls %+.3f dp, %+.3f dp\n",
+              what, r.across, (unsigned long long)r.run.steps, r.run.wall, 100 * r.end_l2, r.end_t_over_tau,
+              100 * r.end_limit, 100 * r.bottom_row_err, 100 * r.top_row_err, r.wall_lo_dp, r.wall_hi_dp);
+  for (size_t k = 0; k < r.t_over_tau.size(); ++k)
+    std::printf("  t = %.3f tau: L2 %.3f%% of U (limit %.3f%%)\n", r.t_over_tau[k], 100 * r.l2[k], 100 * r.limit[k]);
+}
+
+TEST(MdbcE2e, CouetteMovingWallNoSlipFollowsTheSeries) {
+  E2eOptions o;
+  o.boundary = "mdbc-noslip";
+  const CouetteResult r = run_couette(o, 25, 5.0);
+  print_couette("new mDBC no-slip", r);
+  EXPECT_EQ(r.run.excluded, 0u);
+  EXPECT_LT(r.end_l2, r.end_limit);
+  ASSERT_EQ(r.l2.size(), 4u);
+  for (size_t k = 0; k < r.l2.size(); ++k) EXPECT_LT(r.l2[k], r.limit[k]) << "t/tau = " << r.t_over_tau[k];
+}
+
+TEST(MdbcE2e, CouetteSlipMode1MissesTheLimit) {
+  E2eOptions o;
+  o.boundary = "mdbc";
+  const CouetteResult r = run_couette(o, 25, 5.0);
+  print_couette("mDBC SlipMode 1", r);
+  EXPECT_EQ(r.run.excluded, 0u);
+  EXPECT_GT(r.end_l2, r.end_limit);
+}
+
 TEST(MdbcE2e, FreeSlipChannelAcceleratesAsAPlug) {
   E2eOptions o;
   o.boundary = "mdbc-freeslip";

@@ -6,8 +6,8 @@
 #   make TMAX=5               simulated time (s); the check wants >= 4 decay times (4.05 s)
 #   make check                compare with the series solution (runs everything it needs)
 #   make clean
-# Validation run: make DP=0.02 (51 particles across, 1460 particles; TMAX 5). For dp < 0.02 raise
-# speedsound in the XML as 1/dp (the viscous time-step limit, see the XML).
+# Validation run: make DP=0.02 (51 particles across, 1460 particles; TMAX 5). Below about dp = 0.011
+# the solver's viscous time-step bound 0.125 h^2/nu limits dt (see the XML's speedsound).
 CASE     ?= Poiseuille
 DP       ?= 0.04
 TMAX     ?= 5

@@ -19,7 +19,7 @@
       <gamma value="7" comment="Polytropic constant for water used in the state equation" />
       <speedsystem value="0" auto="true" comment="not used: speedsound is given" />
       <coefsound value="20" comment="not used: speedsound is given" />
-      <speedsound value="10" comment="c0 = 100 v_max (Mach 0.01). Chosen so that the acoustic time step 0.2 h/c0 stays below half the explicit viscous limit 0.125 h^2/nu (the solver's dt rule has no viscous term); true for dp >= 0.02 m (50 particles across); for a finer dp raise it as 1/dp" units_comment="m/s" />
+      <speedsound value="10" comment="c0 = 100 v_max (Mach 0.01). The acoustic time step 0.2 h/c0 limits dt down to about dp = 0.0113 m (88 particles across); below that the solver's explicit viscous bound 0.125 h^2/nu (dt_limiter viscous in runlog.csv) takes over, as 1/dp^2" units_comment="m/s" />
       <coefh value="1" comment="h = coefh * sqrt(2) dp" />
       <cflnumber value="0.2" comment="Coefficient to multiply dt" />
     </constantsdef>

@@ -314,7 +314,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   collect(time);  // bad input (NaN, out of the domain, density out of range)
   if (!l.restart) snapshot();
 
-  const DtParams dtp{cd.constants.h, cd.constants.c0, cd.constants.cflnumber, par.dt_min, par.dt_fixed};
+  const DtParams dtp = make_dt_params(cd);
   const bool symplectic = par.step_algorithm == StepAlgorithm::Symplectic;
   const bool mdbc_corrector = bmodel == BoundModel::MdbcNew;
   const uint64_t step0 = step;

@@ -55,7 +55,7 @@ inline SteppedRun run_steps(Backend& b, const CaseDescription& cd, const Particl
   std::vector<ExcludedParticle>& ex = out.excluded;
   b.collect_excluded(ex);
   const Parameters& par = cd.parameters;
-  const DtParams dtp{cd.constants.h, cd.constants.c0, cd.constants.cflnumber, par.dt_min, par.dt_fixed};
+  const DtParams dtp = make_dt_params(cd);
   MotionDriver motion(cd);
   double time = 0;
   const bool mdbc_corrector = bound_model_of(par) == BoundModel::MdbcNew;

@@ -119,7 +119,7 @@ def main():
         err, tol = l2(k)
         passed = err <= tol and abs(times[k] - frac * tau) <= 0.1 * frac * tau
         ok &= passed
-        rows.append((f"profile L2 at t={times[k]:.3f} s ({frac:g} tau)", "0", f"{100 * err:.3f}% U",
+        rows.append((f"start-up profile L2 at t={times[k]:.3f} s ({frac:g} tau)", "0", f"{100 * err:.3f}% U",
                      f"{100 * err:.3f}%", f"{100 * tol:.3f}%", passed))
     t_end = times[-1]
     err, tol = l2(len(snaps) - 1)

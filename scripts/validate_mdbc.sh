@@ -18,6 +18,10 @@ echo "== Poiseuille, Re = 1, 25 across, 6 decay times (steady profile and transi
 for b in mdbc-noslip mdbc dbc; do run poiseuille --boundary $b --across 25 --tau 6; done
 echo "== Poiseuille, 41 across"
 run poiseuille --boundary mdbc-noslip --across 41 --tau 6
+echo "== start-up Couette flow, the upper plate a moving boundary, Re = 1, 25 across, 5 decay times"
+for b in mdbc-noslip mdbc dbc; do run couette --boundary $b --across 25 --tau 5; done
+echo "== Couette, 50 across"
+run couette --boundary mdbc-noslip --across 50 --tau 5
 echo "== free-slip channel (plug flow), 1 and 6 decay times"
 run poiseuille --boundary mdbc-freeslip --across 25 --tau 1
 run poiseuille --boundary mdbc-freeslip --across 25 --tau 6

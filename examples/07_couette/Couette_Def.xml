@@ -18,7 +18,7 @@
       <gamma value="7" comment="Polytropic constant for water used in the state equation" />
       <speedsystem value="0" auto="true" comment="not used: speedsound is given" />
       <coefsound value="20" comment="not used: speedsound is given" />
-      <speedsound value="1" comment="c0 = 100 U (Mach 0.01)" units_comment="m/s" />
+      <speedsound value="1" comment="c0 = 100 U (Mach 0.01). The acoustic bound 0.2 h/c0 limits dt down to about dp = 0.0011 m; below that the viscous bound 0.125 h^2/nu does (dt_limiter viscous in runlog.csv)" units_comment="m/s" />
       <coefh value="1" comment="h = coefh * sqrt(2) dp" />
       <cflnumber value="0.2" comment="Coefficient to multiply dt" />
     </constantsdef>

@@ -152,9 +152,11 @@ ExtrudeShape::ExtrudeShape(const PlaneInfo& pi, std::vector<Vec3d> points, const
     Vec3d w = m.point(p);
     w -= e_ * dot(w - p0, e_);
     if (sweep_2d_) w.y = pi.y2d;
-    if (q_.empty() || norm(w - q_.back()) > 1e-12) q_.push_back(w);
+    // Repeated points: closer than tol_of (1e-6 dp), not an absolute 1e-12 m, which would not be
+    // scale-free (tests/similarity).
+    if (q_.empty() || norm(w - q_.back()) > tol_of(pi)) q_.push_back(w);
   }
-  if (closed_ && q_.size() > 2 && norm(q_.front() - q_.back()) < 1e-12) q_.pop_back();
+  if (closed_ && q_.size() > 2 && norm(q_.front() - q_.back()) < tol_of(pi)) q_.pop_back();
   if (q_.size() < 2) fail("drawextrude: needs at least two distinct points (after projection normal to the extrude vector)");
   for (size_t i = 0; i < segments(); ++i) n_.push_back(normalized(cross(q_[(i + 1) % q_.size()] - q_[i], e_)));
 }
@@ -258,7 +260,8 @@ std::unique_ptr<Surface> ExtrudeShape::offset_surface(double offset, const Adjac
   for (size_t i = 0; i < segments(); ++i) {
     Vec3d a = pts[i], b = pts[(i + 1) % nq];
     double len = norm(b - a);
-    if (!(len > 1e-12) || dot(b - a, q_[(i + 1) % q_.size()] - q_[i]) <= 0) continue;  // collapsed by the offset
+    // Collapsed by the offset (shorter than 1e-6 dp, not an absolute 1e-12 m: tests/similarity).
+    if (!(len > tol_of(plane_)) || dot(b - a, q_[(i + 1) % q_.size()] - q_[i]) <= 0) continue;
     int nu = std::min(4000, int(std::ceil(len / dp)));
     int nv = sweep_2d_ ? 0 : std::min(400, int(std::ceil(elen_ / dp)));
     bool adj = false;

@@ -75,7 +75,10 @@ const std::vector<MotionStep>& MotionDriver::steps(double t0, double t1) {
       }
       const double dangle = b.angle - a.angle;
       if (dangle == 0 && b.ang_vel == 0 && b.ang_acc == 0) continue;
-      if (st.rotate && (norm(st.axis_u - b.axis_u) > 1e-12 || norm(st.axis_p - b.axis_p) > 1e-12))
+      // Same axis up to rounding: axis_u is a unit vector; axis_p is a length, so its tolerance is
+      // relative to the points' own size (an absolute 1e-12 m would not be scale-free: tests/similarity).
+      if (st.rotate && (norm(st.axis_u - b.axis_u) > 1e-12 ||
+                        norm(st.axis_p - b.axis_p) > 1e-12 * (norm(st.axis_p) + norm(b.axis_p))))
         fail("two rotations about different axes act on one body at t = ", t1, " (not supported)");
       st.rotate = true;
       st.axis_p = b.axis_p;

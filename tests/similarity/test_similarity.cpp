@@ -1,13 +1,12 @@
 // Similarity (issue 28 item 5): see README.md.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <string>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "similarity.h"
 #include "tank_builder.h"
@@ -15,15 +14,21 @@
 namespace sph::test {
 namespace {
 
-const uint64_t kSteps = std::getenv("SIM_STEPS") ? std::stoull(std::getenv("SIM_STEPS")) : 300;
+constexpr uint64_t kSteps = 300;
 constexpr double kScales[] = {1.0, 0.1, 0.01};
-constexpr double kEpsFloat = 0x1p-24;   // float: relative rounding (round to nearest)
+constexpr double kEpsFloat = 0x1p-24;   // float: relative rounding to nearest (half an ulp is 2^-24)
 constexpr double kEpsDouble = 0x1p-53;  // double
-// A particle position of gencase is s x_xml (one rounding) + i s dp (two), read back / s in the
-// comparison (one more): four roundings of |x| in each run.
-constexpr double kGencasePosRoundings = 8;
-// The solver's bound: C N 2^-24 (README.md).
-constexpr double kC = 1;
+// gencase's positions x = s x_min + i (s dp) in double: per run s x_min and s dp as parsed, the
+// product, the sum, and / s in the comparison, each a rounding of a number up to ~2 |x|max; the
+// pair of runs: at most ~16 roundings of |x|max (measured: 0.1 of this).
+constexpr double kGencasePosRoundings = 16;
+// h (coefh sqrt(2 dp^2) or hdp dp) and c0 (given, or coefsound sqrt(|g| hswl) with hswl the
+// fluid's height, a difference of positions) from scaled doubles: a few roundings each, 16 ulps.
+constexpr double kConstantsUlps = 16;
+// The solver's bounds: C N 2^-24 in the quantities' own scales (c0, rho0, dt), and for the
+// positions in dp that integrated over the steps (README.md). C = 1/8: the clean runs need at
+// most 0.031 at N = 300 (0.051 over N = 100 .. 1000), while an eta of 0.1 h + 1 um needs 0.20.
+constexpr double kC = 1.0 / 8;
 
 struct CaseSpec {
   const char* name;
@@ -35,72 +40,67 @@ const CaseSpec kCases[] = {
     {"still_water", std::sqrt(9.81 * 0.5)},  // sqrt(g H), H = 0.5 m
 };
 
-struct AllRuns {
-  std::map<std::string, ScaledRun> run;  // key: case/model/scale index
+// The three sizes of one case and wall model, run once per test process (ctest runs each test in
+// its own process): gencase one after the other, then the three solves in parallel threads.
+struct Runs {
+  ScaledRun at[3];
   std::string error;
 };
 
-std::string key(const std::string& c, const std::string& m, int k) { return c + "/" + m + "/" + std::to_string(k); }
-
-const AllRuns& all_runs() {
-  static const AllRuns runs = [] {
-    AllRuns r;
-    struct Job {
-      std::string key, dir;
-    };
-    std::vector<Job> jobs;
-    try {
-      for (const CaseSpec& c : kCases)
-        for (const WallModel& m : wall_models())
-          for (int k = 0; k < 3; ++k) {
-            const std::string kk = key(c.name, m.name, k);
-            const std::string dir = scratch_dir("similarity/" + std::string(c.name) + "_" + m.name + "_" + std::to_string(k));
-            r.run[kk] = prepare_scaled(c.name, m, kScales[k], dir);
-            jobs.push_back({kk, dir});
-          }
-    } catch (const std::exception& e) {
-      r.error = e.what();
-      return r;
+const Runs& runs_of(const CaseSpec& c, const WallModel& m) {
+  static std::map<std::string, Runs> cache;
+  const std::string key = std::string(c.name) + "_" + m.name;
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  Runs& r = cache[key];
+  std::string dir[3];
+  try {
+    for (int k = 0; k < 3; ++k) {
+      dir[k] = scratch_dir("similarity/" + key + "_" + std::to_string(k));
+      r.at[k] = prepare_scaled(c.name, m, kScales[k], dir[k]);
     }
-    // The solve stages, two at a time (each on one thread).
-    std::atomic<size_t> next{0};
-    std::vector<std::string> errors(jobs.size());
-    auto worker = [&]() {
-      for (size_t j; (j = next++) < jobs.size();) {
-        try {
-          solve_scaled(r.run.at(jobs[j].key), kSteps, jobs[j].dir);
-        } catch (const std::exception& e) {
-          errors[j] = jobs[j].key + ": " + e.what();
-        }
-      }
-    };
-    std::thread t1(worker), t2(worker);
-    t1.join();
-    t2.join();
-    for (const auto& e : errors)
-      if (!e.empty()) r.error += e + "\n";
+  } catch (const std::exception& e) {
+    r.error = e.what();
     return r;
-  }();
-  return runs;
+  }
+  std::string errors[3];
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 3; ++k)
+    threads.emplace_back([&, k]() {
+      try {
+        solve_scaled(r.at[k], kSteps, dir[k]);
+      } catch (const std::exception& e) {
+        errors[k] = std::string("s = ") + std::to_string(kScales[k]) + ": " + e.what() + "\n";
+      }
+    });
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors) r.error += e;
+  return r;
 }
 
 class Similar : public ::testing::TestWithParam<std::tuple<int, int>> {};
 
 TEST_P(Similar, SameDimensionlessResultAtEveryScale) {
-  const AllRuns& runs = all_runs();
-  ASSERT_TRUE(runs.error.empty()) << runs.error;
   const CaseSpec& c = kCases[std::get<0>(GetParam())];
   const WallModel& m = wall_models()[std::get<1>(GetParam())];
-  const ScaledRun& ref = runs.run.at(key(c.name, m.name, 0));
+  const Runs& runs = runs_of(c, m);
+  ASSERT_TRUE(runs.error.empty()) << runs.error;
+  const ScaledRun& ref = runs.at[0];
   EXPECT_EQ(ref.steps, kSteps);
   EXPECT_EQ(ref.excluded, 0u);
   for (int k = 1; k < 3; ++k) {
-    const ScaledRun& r = runs.run.at(key(c.name, m.name, k));
+    const ScaledRun& r = runs.at[k];
     const Similarity d = compare(ref, r, c.U);
-    std::printf("%-11s %-5s s=%-4g steps %llu vmax/U %.3f | init pos %.2e dp, n %.2e dp, rho %.2e | pos %.2e dp, "
-                "vel %.2e c0 (%.2e U), rho %.2e rho0, dt %.2e, t %.2e, c0 %.1e, h %.1e\n",
-                c.name, m.name, r.s, (unsigned long long)r.steps, d.vmax_u, d.init_pos_dp, d.init_normal_dp,
-                d.init_rho, d.pos_dp, d.vel_c0, d.vel_u, d.rho, d.dt_rel, d.time_rel, d.c0_rel, d.h_rel);
+    // The solver's bounds (README.md): velocities (in c0), densities (in rho0) and the dt
+    // sequence (relative) C N 2^-24; positions (in dp) that velocity bound integrated over the
+    // steps, dt <= CFL h / c0: C CFL (h/dp) N^2/2 2^-24.
+    const double n = double(ref.steps), cfl = ref.cd.constants.cflnumber, hdp = ref.cd.constants.h / ref.cd.constants.dp;
+    const double lin = n * kEpsFloat, quad = cfl * hdp * n * n / 2 * kEpsFloat;
+    std::printf("%-11s %-5s s=%-4g vmax/U %.3f | gencase: pos %.1e dp, n %.1e dp, rho %.1e | solve: pos %.2e dp, "
+                "vel %.2e c0, rho %.2e rho0, dt %.2e, t %.2e | C: pos %.4f vel %.4f rho %.4f dt %.4f t %.4f\n",
+                c.name, m.name, r.s, d.vmax_u, d.init_pos_dp, d.init_normal_dp, d.init_rho, d.pos_dp, d.vel_c0,
+                d.rho, d.dt_rel, d.time_rel, d.pos_dp / quad, d.vel_c0 / lin, d.rho / lin, d.dt_rel / lin,
+                d.time_rel / lin);
     ASSERT_TRUE(d.same_particles);
     EXPECT_EQ(r.steps, ref.steps);
     EXPECT_EQ(r.excluded, 0u);
@@ -109,15 +109,13 @@ TEST_P(Similar, SameDimensionlessResultAtEveryScale) {
     EXPECT_LE(d.init_pos_dp, kGencasePosRoundings * kEpsDouble * d.x_max_dp);
     EXPECT_LE(d.init_normal_dp, 2 * kEpsFloat * d.n_max_dp);
     EXPECT_LE(d.init_rho, 2 * kEpsFloat);
-    EXPECT_LE(d.c0_rel, 4 * kEpsDouble);
-    EXPECT_LE(d.h_rel, 4 * kEpsDouble);
-    // solve: C N 2^-24 in the quantities' own scales.
-    const double bound = kC * double(ref.steps) * kEpsFloat;
-    EXPECT_LE(d.pos_dp, bound);
-    EXPECT_LE(d.vel_c0, bound);
-    EXPECT_LE(d.rho, bound);
-    EXPECT_LE(d.dt_rel, bound);
-    EXPECT_LE(d.time_rel, bound);
+    EXPECT_LE(d.c0_rel, kConstantsUlps * kEpsDouble);
+    EXPECT_LE(d.h_rel, kConstantsUlps * kEpsDouble);
+    EXPECT_LE(d.pos_dp, kC * quad);
+    EXPECT_LE(d.vel_c0, kC * lin);
+    EXPECT_LE(d.rho, kC * lin);
+    EXPECT_LE(d.dt_rel, kC * lin);
+    EXPECT_LE(d.time_rel, kC * lin);
     // Not an empty comparison: the fluid has moved.
     EXPECT_GT(d.vmax_u, 0.005);
   }

@@ -66,7 +66,7 @@ def case_values(rundir):
     if uz != 0 or float(vel.get("y")) != 0:
         sys.exit("check_couette: the plate must move along x")
     dmin, dmax = root.find("parameters/simulationdomain/posmin"), root.find("parameters/simulationdomain/posmax")
-    return dict(dp=float(c.get("dp")), nu=float(par["Visco"]), U=U, mk=int(moving[0].get("mk")),
+    return dict(dp=float(c.get("dp")), h=float(c.get("h")), nu=float(par["Visco"]), U=U, mk=int(moving[0].get("mk")),
                 period=float(dmax.get("x")) - float(dmin.get("x")), boundary=par["Boundary"], slip=par["SlipMode"])
 
 
@@ -138,10 +138,16 @@ def main():
     want = (U * t_end) % period
     dev = float(np.max(np.abs((disp - want + 0.5 * period) % period - 0.5 * period)))
     inside = bool(np.all((f_end["pos"][mv, 0] >= 0) & (f_end["pos"][mv, 0] < period)))
-    passed = dev <= 1e-6 * dp and inside
+    # Position precision: the CPU keeps double; the GPU stores each position as a float offset
+    # from its cell (< 2 cells of 2h in 2D), rounding once per step (solver/cuda/cell_position.h):
+    # at most steps * 2^-24 * 2 cells, plus 1e-6 dp for the double arithmetic of U t.
+    with open(os.path.join(a.rundir, "runlog.csv")) as f:
+        steps = sum(1 for _ in f) - 1
+    pos_tol = 1e-6 * dp + steps * 2.0 ** -24 * 2 * (2 * cs["h"])
+    passed = dev <= pos_tol and inside
     ok &= passed
     rows.append(("moving plate: x shift mod period, max dev", f"{want:.6g} m", f"{np.median(disp):.6g} m",
-                 f"{dev / dp:.1e} dp", "1e-06 dp", passed))
+                 f"{dev / dp:.1e} dp", f"{pos_tol / dp:.1e} dp", passed))
 
     # Where the walls act: the line through the last profile less the series' decaying part.
     zs, vs = profile(f_end, dp, z_lo)

@@ -24,7 +24,7 @@
     </constantsdef>
     <mkconfig boundcount="240" fluidcount="9" />
     <geometry>
-      <!-- x: [0, 0.04) is the period (simulationdomain below), 10 dp at dp = 0.004 (>= 6h = 8.5 dp).
+      <!-- x: [0, 0.04) is the period (simulationdomain below), 10 dp at dp = 0.004 (any period of at least 2h runs).
            The lattice stops just short of x = 0.04, so the column at x = 0.04 (the image of x = 0)
            is not drawn: columns at x = i dp, i = 0..n-1, for any dp that divides 0.04 m (the
            columns' offset in x does not matter in a periodic channel; examples/03 does the same).

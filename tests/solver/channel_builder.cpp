@@ -103,7 +103,7 @@ BuiltCase build_couette(int across, SlipMode slip, double tmax, double tout) {
   s.dim = 2;
   s.dp = kCouetteGap / across;
   s.coefh = 1;           // h = sqrt(2) dp
-  s.length = 10 * s.dp;  // >= 6h = 8.5 dp: three cells of 2h along the period
+  s.length = 10 * s.dp;  // as examples/07_couette
   s.height = kCouetteGap;
   s.fluid_length = s.length;
   s.fluid_height = kCouetteGap;

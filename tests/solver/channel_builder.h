@@ -12,7 +12,7 @@ constexpr double kChannelL = 1.0, kChannelNu = 0.1, kChannelF = 0.08;
 
 // The period and the smoothing length, in dp.
 struct ChannelShape {
-  int length_dp = 8;  // >= 6h = 7.8 dp: three cells of 2h along the period
+  int length_dp = 8;  // the mDBC checks' channel: 3 cells of 2h
   double hdp = 1.3;
 };
 
@@ -31,7 +31,7 @@ BuiltCase build_film_3d(int inc_y_dp, bool new_mdbc, bool twice = false);
 // Start-up Couette flow (issue 28): gap d = 0.1 m, upper plate moving along x at U = 0.01 m/s
 // from t = 0 (an mvrect motion), lower plate fixed, nu = 1e-3 m^2/s (Re = U d / nu = 1, decay
 // time d^2/(pi^2 nu) = 1.013 s), the fluid at rest at t = 0; h = sqrt(2) dp (coefh 1, as
-// examples/07_couette), c0 = 100 U, period 10 dp (>= 6h), 3 wall layers with normals.
+// examples/07_couette), c0 = 100 U, period 10 dp, 3 wall layers with normals.
 constexpr double kCouetteGap = 0.1, kCouetteU = 0.01, kCouetteNu = 1e-3;
 BuiltCase build_couette(int across, SlipMode slip, double tmax, double tout);
 

@@ -1,14 +1,13 @@
 // make_dambreak_case: the SPHERIC Test 2 dam break (Kleefsman et al. 2005; geometry in
-// shared/validation/spheric_test2_kleefsman2005.md) on the dp lattice, without gencase, for the
+// examples/06_dambreak3d/reference_kleefsman2005.md) on the dp lattice, without gencase, for the
 // GPU benchmark (scripts/bench) on a machine without CGAL/VTK. Writes two cases into OUTDIR:
 //   dbc.xml/.bin   walls without normals, Boundary=1
 //   mdbc.xml/.bin  the same particles with analytic normals, Boundary=2, SlipMode=2 (new mDBC)
 // and OUTDIR/stats.txt: the pair counts per interaction pass (the floor of issue 7).
 //
-// The tank and the column come from the solver tests' tank builder (tests/solver/tank_builder.h:
-// DBC layers, hydrostatic column, Symplectic, Wendland, artificial viscosity 0.01, Fourtakas DDT
-// 0.1); it fills the column from x = 0, so the whole case is mirrored (x -> L - x) to put the
-// column at x in [L - 1.228, L]. The tank is rounded to whole dp so that lattice and interface
+// The tank and the column come from bench/tank_case.h (DBC layers, hydrostatic column,
+// Symplectic, Wendland, artificial viscosity 0.01, Fourtakas DDT 0.1); it fills the column from
+// x = 0, so the whole case is mirrored (x -> L - x) to put the column at x in [L - 1.228, L]. The tank is rounded to whole dp so that lattice and interface
 // agree (the interface lies dp/2 in front of the first layer). The box obstacle is solid: the
 // lattice points inside it, its interface dp/2 outside its outer layer.
 #include <CLI/CLI.hpp>
@@ -23,7 +22,7 @@
 #include "neighbour_stats.h"
 #include "lockstep_stats.h"
 #include "warp_stats.h"
-#include "tank_builder.h"
+#include "tank_case.h"
 
 namespace {
 
@@ -41,7 +40,7 @@ struct Box {
 
 // Appends the lattice points (i + 1/2) dp inside the obstacle to the tank's boundary block
 // (before the fluid) and returns the obstacle's interface box.
-Box add_obstacle(sph::test::BuiltCase& bc, double dp) {
+Box add_obstacle(sph::bench::TankCase& bc, double dp) {
   sph::ParticleArrays& p = bc.particles;
   sph::MkBlock& bound = bc.cd.mk_blocks.front();
   if (bound.type == sph::ParticleType::Fluid) sph::fail("the tank builder made no walls");
@@ -125,7 +124,7 @@ int main(int argc, char** argv) {
                "also count the DBC pass as cluster pairs of 8 x 4 particles (bench/cluster_stats.h)");
   CLI11_PARSE(app, argc, argv);
   try {
-    sph::test::TankSpec s;
+    sph::bench::TankCaseSpec s;
     s.dim = 3;
     s.dp = dp;
     s.length = dp * std::round(kTankLength / dp);
@@ -138,7 +137,7 @@ int main(int argc, char** argv) {
     s.coefh = coefh;
     s.coefsound = coefsound;
     s.cfl = 0.2;
-    sph::test::BuiltCase bc = sph::test::build_tank(s);
+    sph::bench::TankCase bc = sph::bench::build_tank_case(s);
     for (Vec3d& x : bc.particles.pos) x.x = s.length - x.x;  // the column to the far end
     sph::Parameters& par = bc.cd.parameters;
     const double lay = layers * dp;
@@ -152,7 +151,7 @@ int main(int argc, char** argv) {
 
     bc.cd.has_normals = false;
     par.boundary = sph::BoundaryMethod::DBC;
-    sph::test::write_case(bc, out, "dbc");
+    sph::bench::write_tank_case(bc, out, "dbc");
 
     const double support = 2 * bc.cd.constants.h;
     sph::ParticleArrays& p = bc.particles;
@@ -166,7 +165,7 @@ int main(int argc, char** argv) {
     bc.cd.has_normals = true;
     par.boundary = sph::BoundaryMethod::MDBC;
     par.slip_mode = sph::SlipMode::NoSlip;
-    sph::test::write_case(bc, out, "mdbc");
+    sph::bench::write_tank_case(bc, out, "mdbc");
 
     const uint64_t fluid = bc.cd.count_of(sph::ParticleType::Fluid);
     std::printf("make_dambreak_case: %s: %zu particles (%llu fluid, %zu boundary, %zu with a normal), dp = %g m, "

@@ -1,1 +1,2 @@
-sph_add_test(test_bench_stats SOURCES test_warp_stats.cpp test_cluster_stats.cpp test_lockstep_stats.cpp LIBS sph_bench_stats sph_solver_testkit LABELS "unit")
+sph_add_test(test_bench_stats SOURCES test_warp_stats.cpp test_cluster_stats.cpp test_lockstep_stats.cpp LIBS sph_bench
+             LABELS "unit")

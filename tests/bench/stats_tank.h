@@ -4,12 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "bench/neighbour_stats.h"
-#include "tests/solver/tank_builder.h"
+#include "bench/tank_case.h"
 
 namespace sph::test {
 
-inline BuiltCase stats_tank(int dim) {
-  TankSpec s;
+inline bench::TankCase stats_tank(int dim) {
+  bench::TankCaseSpec s;
   s.dim = dim;
   s.dp = 0.02;
   s.length = 0.6;
@@ -18,7 +18,7 @@ inline BuiltCase stats_tank(int dim) {
   s.fluid_length = 0.3;
   s.fluid_width = s.width;
   s.fluid_height = 0.25;
-  return build_tank(s);
+  return bench::build_tank_case(s);
 }
 
 // fn(case, its independent neighbour count) for the 2D and the 3D tank.
@@ -26,7 +26,7 @@ template <class Fn>
 void for_each_stats_tank(Fn&& fn) {
   for (int dim : {2, 3}) {
     SCOPED_TRACE(dim);
-    const BuiltCase bc = stats_tank(dim);
+    const bench::TankCase bc = stats_tank(dim);
     fn(bc, bench::count_neighbours(bc.cd, bc.particles));
   }
 }

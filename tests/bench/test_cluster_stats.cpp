@@ -12,7 +12,7 @@ namespace sph {
 namespace {
 
 TEST(ClusterStats, ListEveryPairOnceAndBoundTheBodyRuns) {
-  test::for_each_stats_tank([](const test::BuiltCase& bc, const bench::NeighbourStats& ns) {
+  test::for_each_stats_tank([](const bench::TankCase& bc, const bench::NeighbourStats& ns) {
     const bench::ClusterStats cs = bench::count_cluster_pairs(bc.cd, bc.particles);
     EXPECT_EQ(cs.lane_pairs, ns.fluid_pairs + ns.bound_pairs);
     EXPECT_EQ(cs.tests, 32 * cs.listed_pairs);

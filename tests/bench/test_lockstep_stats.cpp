@@ -13,7 +13,7 @@ namespace sph {
 namespace {
 
 TEST(LockstepStats, AcceptThePassPairsWithEitherCellSize) {
-  test::for_each_stats_tank([](const test::BuiltCase& bc, const bench::NeighbourStats& ns) {
+  test::for_each_stats_tank([](const bench::TankCase& bc, const bench::NeighbourStats& ns) {
     if (bc.cd.parameters.periodic_x || bc.cd.parameters.periodic_y) return;
     for (int m : {1, 2}) {
       SCOPED_TRACE(m);

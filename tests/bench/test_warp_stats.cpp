@@ -13,7 +13,7 @@ namespace sph {
 namespace {
 
 TEST(WarpStats, AgreeWithTheNeighbourCountAndBoundEachOther) {
-  test::for_each_stats_tank([](const test::BuiltCase& bc, const bench::NeighbourStats& ns) {
+  test::for_each_stats_tank([](const bench::TankCase& bc, const bench::NeighbourStats& ns) {
     const bench::WarpStats ws = bench::count_warp_bodies(bc.cd, bc.particles);
     EXPECT_EQ(ws.lane_pairs, ns.fluid_pairs + ns.bound_pairs);
     EXPECT_EQ(ws.tests_plain, ns.fluid_candidates + ns.bound_candidates);

@@ -3,10 +3,6 @@
 sph_add_test(test_gpu_backend SOURCES test_cpu_vs_gpu.cpp test_gpu_download.cpp test_gpu_probes.cpp LIBS sph_solver_testkit LABELS "gpu")
 target_include_directories(test_gpu_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# A still-water case writer for timing `solve` where gencase cannot be built (the GPU machine).
-add_executable(make_tank_case make_tank_case.cpp)
-target_link_libraries(make_tank_case PRIVATE sph_solver_testkit CLI11::CLI11)
-
 # The device neighbour walk, run on the host against the CPU cell list (needs the CUDA headers
 # for double2, so only where the CUDA backend is built).
 if(SPH_HAVE_CUDA)

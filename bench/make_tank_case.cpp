@@ -1,13 +1,13 @@
-// make_tank_case: writes a still-water tank case (CASE.xml + CASE.bin, as gencase would) with
-// the solver tests' tank builder, for timing `solve` on a machine without gencase's CGAL/VTK.
+// make_tank_case: writes a still-water tank case (CASE.xml + CASE.bin, as gencase would; the
+// tank of bench/tank_case.h), for timing `solve` on a machine without gencase's CGAL/VTK.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
 #include "common/error.h"
-#include "tank_builder.h"
+#include "tank_case.h"
 
 int main(int argc, char** argv) {
-  sph::test::TankSpec s;
+  sph::bench::TankCaseSpec s;
   s.dim = 3;
   s.dp = 0.01;
   s.length = 1;
@@ -27,11 +27,11 @@ int main(int argc, char** argv) {
     s.fluid_width = s.width;
     s.fluid_height = depth;
     s.height = 1.2 * depth;
-    const sph::test::BuiltCase c = sph::test::build_tank(s);
+    const sph::bench::TankCase c = sph::bench::build_tank_case(s);
     const auto slash = out.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "." : out.substr(0, slash);
     const std::string name = slash == std::string::npos ? out : out.substr(slash + 1);
-    sph::test::write_case(c, dir, name);
+    sph::bench::write_tank_case(c, dir, name);
     std::printf("make_tank_case: %s: %zu particles (%dD, dp = %g m)\n", out.c_str(), c.particles.size(), s.dim, s.dp);
   } catch (const sph::Error& e) {
     std::fprintf(stderr, "make_tank_case: error: %s\n", e.what());

@@ -5,7 +5,7 @@ add_library(sph_postproc STATIC
   lib/progress.cpp
   lib/csv_table.cpp
   lib/plot.cpp
-  lib/cell_grid.cpp
+  lib/point_grid.cpp
   lib/snapshot_field.cpp
   lib/interpolation.cpp
   lib/wall_force.cpp
@@ -20,7 +20,13 @@ add_library(sph_postproc STATIC
   forces/forces.cpp)
 target_link_libraries(sph_postproc PUBLIC sph_common CLI11::CLI11 OpenMP::OpenMP_CXX
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
-target_compile_definitions(sph_postproc PRIVATE SPH_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
+# --plot runs scripts/lib/plot_series.py; its text is compiled in (plot_script.h), so the tools
+# find it wherever they are installed or copied.
+set(plot_script ${PROJECT_SOURCE_DIR}/scripts/lib/plot_series.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${plot_script})
+file(READ ${plot_script} SPH_PLOT_SERIES_PY)
+configure_file(lib/plot_script.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/postproc/lib/plot_script.h @ONLY)
+target_include_directories(sph_postproc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(sph_postproc PRIVATE -Wall -Wextra)
 
 foreach(tool partvtk gauges forces)

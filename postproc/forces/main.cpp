@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
                "dominant frequency of the lift (plain DFT over the output times) -> strouhal.csv; St = f L/U with --uref/--lref");
   app.add_option("--strouhal-from", o.strouhal_from, "ignore the lift before this time (s) for --strouhal (the start-up transient)");
   app.add_option("--out", o.out, "output folder (default OUTDIR/forces)");
-  app.add_flag("--plot", o.plot, "also write forces.png (scripts/plot_series.py, matplotlib)");
+  app.add_flag("--plot", o.plot, "also write forces.png (scripts/lib/plot_series.py, matplotlib)");
   sph::add_snapshot_range_options(app, o);
   return sph::run_tool("forces", app, argc, argv, [&] {
     auto r = sph::run_forces(o);

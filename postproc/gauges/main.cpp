@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
                  "water-level threshold as a fraction of a particle mass (default 0.5 in 3D, 0.4 in 2D)");
   app.add_option("--level-step", o.level_step, "sampling step along level lines (m, default dp/4)");
   app.add_option("--out", o.out, "output folder (default OUTDIR/gauges)");
-  app.add_flag("--plot", o.plot, "also write press.png, vel.png, rho.png, level.png (scripts/plot_series.py, matplotlib)");
+  app.add_flag("--plot", o.plot, "also write press.png, vel.png, rho.png, level.png (scripts/lib/plot_series.py, matplotlib)");
   sph::add_snapshot_range_options(app, o);
   return sph::run_tool("gauges", app, argc, argv, [&] {
     auto r = sph::run_gauges(o);

@@ -1,8 +1,11 @@
 #include "postproc/lib/plot.h"
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
+#include <sys/wait.h>
+
+#include "postproc/lib/plot_script.h"
 
 namespace sph {
 
@@ -17,25 +20,26 @@ std::string quote(const std::string& s) {
   return q + "'";
 }
 
-std::string env_or(const char* name, const std::string& fallback) {
-  const char* v = std::getenv(name);
-  return v && *v ? v : fallback;
-}
-
 }  // namespace
 
 bool plot_csv(const std::string& csv, const std::string& png, const std::string& title, const std::string& ylabel) {
-  const std::string python = env_or("SPH_PYTHON", "/usr/bin/python3");
-  const std::string script = env_or("SPH_SCRIPTS_DIR", SPH_SCRIPTS_DIR) + "/plot_series.py";
-  if (!std::filesystem::exists(script)) {
-    std::fprintf(stderr, "warning: no plot for %s: script %s not found (set SPH_SCRIPTS_DIR)\n", csv.c_str(), script.c_str());
-    return false;
-  }
-  const std::string cmd = quote(python) + " " + quote(script) + " " + quote(csv) + " " + quote(png) + " --title " + quote(title) +
+  const char* env = std::getenv("SPH_PYTHON");
+  const std::string python = env && *env ? env : "/usr/bin/python3";
+  // `python -` reads the script from the pipe; its output goes to the tool's.
+  const std::string cmd = quote(python) + " - " + quote(csv) + " " + quote(png) + " --title " + quote(title) +
                           " --ylabel " + quote(ylabel) + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::fprintf(stderr, "warning: plot of %s failed (%s exited with %d); the CSV is complete\n", csv.c_str(), python.c_str(), rc);
+  // A python that is missing exits before reading: the write must not end the tool by SIGPIPE.
+  void (*previous)(int) = std::signal(SIGPIPE, SIG_IGN);
+  int status = -1;
+  if (FILE* pipe = popen(cmd.c_str(), "w")) {
+    std::fputs(kPlotSeriesPy, pipe);
+    status = pclose(pipe);
+  }
+  std::signal(SIGPIPE, previous);
+  if (status != 0) {
+    const int rc = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::fprintf(stderr, "warning: plot of %s failed (%s exited with %d); the CSV is complete\n", csv.c_str(),
+                 python.c_str(), rc);
     return false;
   }
   return true;

@@ -1,6 +1,7 @@
 #pragma once
-// PNG plots of the tools' CSV files through scripts/plot_series.py (matplotlib). A plot that
-// fails prints a warning and returns false; it never fails the tool.
+// PNG plots of the tools' CSV files through scripts/lib/plot_series.py (matplotlib), whose text
+// is compiled into the tools and run by $SPH_PYTHON (default /usr/bin/python3). A plot that fails
+// prints a warning and returns false; it never fails the tool.
 #include <string>
 
 namespace sph {

@@ -14,7 +14,7 @@ SnapshotField::SnapshotField(const CaseDescription& cd, const ParticleArrays& pa
   for (size_t i = 0; i < particles.size(); ++i)
     if (particles.type[i] == uint8_t(ParticleType::Fluid)) fluid_.push_back(uint32_t(i));
   if (!fluid_.empty()) plane_y_ = particles.pos[fluid_.front()].y;
-  grid_ = std::make_unique<CellGrid>(particles.pos, fluid_, support());
+  grid_ = std::make_unique<PointGrid>(particles.pos, fluid_, support());
 }
 
 Vec3d SnapshotField::on_plane(Vec3d x) const {

@@ -8,7 +8,7 @@
 #include "common/case_description.h"
 #include "common/kernels.h"
 #include "common/particle_file.h"
-#include "postproc/lib/cell_grid.h"
+#include "postproc/lib/point_grid.h"
 
 namespace sph {
 
@@ -19,7 +19,7 @@ class SnapshotField {
   const ParticleArrays& particles() const { return *p_; }
   const std::vector<double>& pressure() const { return press_; }  // gauge pressure, all particles
   const std::vector<uint32_t>& fluid() const { return fluid_; }
-  const CellGrid& fluid_grid() const { return *grid_; }
+  const PointGrid& fluid_grid() const { return *grid_; }
   const KernelCoeffs<double>& kernel() const { return k_; }
   KernelType kernel_type() const { return kind_; }
   double support() const { return 2.0 * k_.h; }
@@ -33,7 +33,7 @@ class SnapshotField {
   const ParticleArrays* p_;
   std::vector<double> press_;
   std::vector<uint32_t> fluid_;
-  std::unique_ptr<CellGrid> grid_;
+  std::unique_ptr<PointGrid> grid_;
   KernelCoeffs<double> k_;
   KernelType kind_;
   int dim_;

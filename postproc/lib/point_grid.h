@@ -1,6 +1,7 @@
 #pragma once
 // A uniform grid binning of a subset of particles (counting sort), for radius queries at
-// arbitrary points: building is O(N), a query visits only the cells that overlap its sphere.
+// arbitrary points (gauges, forces): building is O(N), a query visits only the cells that overlap
+// its sphere. The solver's neighbour cells are another thing (sph::CellGrid, solver/physics/).
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -9,11 +10,11 @@
 
 namespace sph {
 
-class CellGrid {
+class PointGrid {
  public:
   // Bins `pos[i]` for the i in `subset` with cells of size about `cell` (enlarged where the
   // particles' bounding box would need more than a few cells per particle).
-  CellGrid(const std::vector<Vec3d>& pos, const std::vector<uint32_t>& subset, double cell);
+  PointGrid(const std::vector<Vec3d>& pos, const std::vector<uint32_t>& subset, double cell);
 
   // Calls fn(i, r2) for every binned particle i with |pos[i] - x|^2 < radius^2.
   template <class Fn>

@@ -1,4 +1,4 @@
-#include "postproc/lib/cell_grid.h"
+#include "postproc/lib/point_grid.h"
 
 #include <algorithm>
 #include <limits>
@@ -7,7 +7,7 @@
 
 namespace sph {
 
-CellGrid::CellGrid(const std::vector<Vec3d>& pos, const std::vector<uint32_t>& subset, double cell) : pos_(&pos) {
+PointGrid::PointGrid(const std::vector<Vec3d>& pos, const std::vector<uint32_t>& subset, double cell) : pos_(&pos) {
   if (!(cell > 0)) fail("cell grid: cell size must be > 0, got ", cell);
   if (subset.empty()) return;
   Vec3d lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Plots the value columns of a post-processing CSV (gauges, forces) against its first
 column (time) into a PNG. '#' lines are comments; empty cells (dry gauges) are gaps; the
-wet_* columns are not plotted. Called by the tools' --plot; usable by hand:
-    /usr/bin/python3 scripts/plot_series.py press.csv press.png --title T --ylabel Y
+wet_* columns are not plotted. The tools' --plot run a copy compiled into them (rebuild them
+after editing this file); usable by hand:
+    /usr/bin/python3 scripts/lib/plot_series.py press.csv press.png --title T --ylabel Y
 """
 import argparse
 import re

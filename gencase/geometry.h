@@ -23,7 +23,6 @@ struct Bounds {
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
   Bounds grown(double d) const { return {lo - Vec3d{d, d, d}, hi + Vec3d{d, d, d}}; }
-  bool empty() const { return !(lo.x <= hi.x); }
 };
 
 // Affine map p -> R p + t (rotation only: gencase supports move and rotate).
@@ -70,13 +69,5 @@ struct Transform {
     return m;
   }
 };
-
-// Closest point to p on segment [a, b].
-inline Vec3d closest_on_segment(const Vec3d& p, const Vec3d& a, const Vec3d& b) {
-  Vec3d d = b - a;
-  double l2 = norm2(d);
-  double s = l2 > 0 ? std::clamp(dot(p - a, d) / l2, 0.0, 1.0) : 0.0;
-  return a + d * s;
-}
 
 }  // namespace sph::gen

@@ -46,10 +46,9 @@ class Shape {
   // shapes) inside. Meshes answer a row with a few tree queries instead of one per node.
   virtual void classify_row(const Vec3d& start, double dp, int count, double reach, double* field, uint8_t* covered,
                             uint8_t* inside) const;
-  // Interface: the drawn surface offset by `offset` (signed, along the normals), keeping the
-  // faces next to the fluid; `offset_sign_to_fluid` = sign(offset) gives the fluid side.
+  // Interface: the drawn surface offset by `offset` (signed, along the normals; its sign gives
+  // the fluid side), keeping the faces next to the fluid.
   virtual std::unique_ptr<Surface> offset_surface(double offset, const AdjacencyTest& adjacent) const = 0;
-  const PlaneInfo& plane() const { return plane_; }
 
  protected:
   PlaneInfo plane_;
@@ -65,7 +64,6 @@ class BoxShape : public Shape {
   bool closed() const override { return true; }
   double field(const Vec3d& p, bool* covered) const override;
   std::unique_ptr<Surface> offset_surface(double offset, const AdjacencyTest& adjacent) const override;
-  unsigned faces() const { return faces_; }
 
  private:
   Vec3d center_, axis_[3];
@@ -85,10 +83,6 @@ class ExtrudeShape : public Shape {
   std::unique_ptr<Surface> offset_surface(double offset, const AdjacencyTest& adjacent) const override;
   // The polyline offset by `offset` with mitred joins (projected points).
   std::vector<Vec3d> offset_polyline(double offset) const;
-  const std::vector<Vec3d>& points() const { return q_; }
-  Vec3d segment_normal(size_t i) const { return n_[i]; }
-  bool sweeps_plane() const { return sweep_2d_; }
-  Vec3d extrude() const { return e_ * elen_; }
 
  private:
   size_t segments() const { return closed_ ? q_.size() : q_.size() - 1; }
@@ -146,7 +140,7 @@ class PlaneShape : public Shape {
 };
 
 // A triangle mesh (drawfilestl/drawfileply, normals geometry files), implemented with CGAL in
-// mesh_shape.cpp. Field: signed distance to the mesh (negative inside when closed, else on
+// cgal_geometry.cpp. Field: signed distance to the mesh (negative inside when closed, else on
 // the side opposite to the triangle's normal).
 // `scale` is applied to the file's coordinates before `m`. Throws sph::Error on unreadable files.
 std::unique_ptr<Shape> make_mesh_shape(const PlaneInfo& pi, const std::string& path, const Vec3d& scale,
@@ -159,7 +153,7 @@ struct TriangleSoup {
 // Polygons of a VTK file (legacy .vtk or XML .vtp), fan-triangulated (vtk_mesh_io.cpp).
 TriangleSoup read_vtk_soup(const std::string& path);
 
-// A surface of triangles (3D) or segments (2D) searched with a CGAL AABB tree (closest_tree.cpp).
+// A surface of triangles (3D) or segments (2D) searched with a CGAL AABB tree (cgal_geometry.cpp).
 std::unique_ptr<Surface> make_triangle_surface(const std::vector<std::array<Vec3d, 3>>& triangles);
 std::unique_ptr<Surface> make_segment_surface(const std::vector<std::array<Vec3d, 2>>& segments);
 

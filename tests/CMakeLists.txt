@@ -1,12 +1,19 @@
-# Each part of the tree keeps its tests in its own folder. GPU tests carry the label `gpu`
-# and skip (GTEST_SKIP) where no GPU exists.
+# Each part of the tree keeps its tests in its own folder. Labels: `unit`, `case` (short
+# simulations against a reference), `solver`, `mdbc`, `gpu` (CPU and CUDA backends; they skip,
+# GTEST_SKIP, where no GPU exists). `ctest -L case`, `ctest -LE gpu` pick by label.
 function(sph_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
-  # A list of labels must reach the test properties as one value.
-  string(REPLACE ";" "\\;" labels "${T_LABELS}")
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_LIST ${name}_TESTS)
+  # gtest_discover_tests writes a list-valued property unquoted into the discovered tests, so
+  # only the first label would arrive: the labels are set after discovery, from the test list.
+  if(T_LABELS)
+    set(file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels_include.cmake")
+    file(WRITE "${file}"
+         "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${file}")
+  endif()
 endfunction()
 
 add_subdirectory(common)
@@ -23,11 +30,6 @@ endif()
 if(SPH_BUILD_POSTPROC)
   list(APPEND parts postproc)
 endif()
-if(SPH_BUILD_GENCASE AND SPH_BUILD_SOLVER AND SPH_BUILD_POSTPROC)
-  list(APPEND parts e2e)
-endif()
 foreach(part ${parts})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()

@@ -1,6 +1,8 @@
-// mDBC end-to-end checks of issue 4 on the CPU backend, one thread each (ctest runs tests side
-// by side on 2 cores). References: hydrostatics rho0 g (H - z); the Poiseuille series of
-// Morris et al. 1997 (shared/validation/poiseuille_morris1997.md); plug flow v = F t.
+// mDBC end-to-end checks on the CPU backend, one thread each (ctest runs tests side by side).
+// References: hydrostatics rho0 g (H - z); the Poiseuille and Couette series of Morris et al. 1997
+// (examples/03_poiseuille/reference_morris1997.md, examples/07_couette/reference_couette.md);
+// plug flow v = F t. Where a limit separates the wall models, its comment gives the values
+// measured with each (`scripts/validate --e2e` prints them side by side).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,8 +25,11 @@ TEST(MdbcE2e, StillWaterWithBumpIsHydrostaticAtTheWall) {
   EXPECT_LT(r.floor_max_err, 0.02);
   EXPECT_LT(r.bump_max_err, 0.02);
   EXPECT_LT(r.interior_max_err, 0.02);
-  EXPECT_LT(r.gap_dp, 0.75);
-  EXPECT_LT(r.max_speed_rel, 0.01);  // DBC's still-water bound (tests/solver); the goal 0.5% is reported
+  // The gap between the lowest fluid layer and the interface, initially 0.5 dp: the new mDBC keeps
+  // it (measured 0.500 dp), DBC's wall pushes the fluid off (0.745 dp, mdbc_e2e_report still_water
+  // --boundary dbc). The limit lies 0.10 dp above the new mDBC's value and 0.145 dp below DBC's.
+  EXPECT_LT(r.gap_dp, 0.60);
+  EXPECT_LT(r.max_speed_rel, 0.01);  // measured 0.65 % (DBC 1.22 %); the goal 0.5 % is reported
 }
 
 TEST(MdbcE2e, PoiseuilleNoSlipFollowsTheSeries) {
@@ -120,6 +125,10 @@ TEST(MdbcE2e, MixedDbcAndMdbcWallsInOneCase) {
   EXPECT_GT(r.dbc_particles, 0u);
   EXPECT_LT(r.floor_max_err, 0.02);
   EXPECT_LT(r.interior_max_err, 0.02);
+  // The DBC side walls beside the mDBC floor: measured 0.50 % wall pressure error and a largest
+  // speed over t >= 1 s of 0.117 % of sqrt(gH); each limit is twice the measured value.
+  EXPECT_LT(r.side_max_err, 0.01);
+  EXPECT_LT(r.max_speed_rel, 0.0025);
 }
 
 }  // namespace

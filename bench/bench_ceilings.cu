@@ -2,7 +2,7 @@
 //   copy   device-to-device cudaMemcpy of 1 GiB (bytes read + bytes written per second)
 //   stream a float4 copy kernel over the same buffers (what a coalesced pass can reach)
 //   fp32   FMA throughput (8 independent chains per thread, 2 flops per FMA)
-//   fp64   the same in double (the neighbour walk's distance test runs in double)
+//   fp64   the same in double
 // Each is timed with CUDA events, median of 11 runs after a warm-up. Prints "name value".
 #include <cuda_runtime.h>
 

@@ -7,9 +7,10 @@
 //
 // The tank and the column come from bench/tank_case.h (DBC layers, hydrostatic column,
 // Symplectic, Wendland, artificial viscosity 0.01, Fourtakas DDT 0.1); it fills the column from
-// x = 0, so the whole case is mirrored (x -> L - x) to put the column at x in [L - 1.228, L]. The tank is rounded to whole dp so that lattice and interface
-// agree (the interface lies dp/2 in front of the first layer). The box obstacle is solid: the
-// lattice points inside it, its interface dp/2 outside its outer layer.
+// x = 0, so the whole case is mirrored (x -> L - x) to put the column at x in [L - 1.228, L].
+// The tank is rounded to whole dp so that lattice and interface agree (the interface lies dp/2
+// in front of the first layer). The box obstacle is solid: the lattice points inside it, its
+// interface dp/2 outside its outer layer.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>

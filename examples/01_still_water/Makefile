@@ -22,4 +22,4 @@ post: solve
 	$(BIN)/gauges $(RUNDIR) --line $(GAUGE_LINE) --level $(LEVEL_LINE) --mass-limit 0.5 --out $(WORK)/gauges --plot --quiet
 
 check: post
-	$(PY) $(ROOT)/scripts/check_still_water.py $(RUNDIR) $(WORK)/gauges
+	$(PY) $(ROOT)/scripts/checks/check_still_water.py $(RUNDIR) $(WORK)/gauges

@@ -26,4 +26,4 @@ post: solve
 	$(BIN)/gauges $(RUNDIR) $(LEVELS) --mass-limit 0.5 --out $(WORK)/gauges --plot --quiet
 
 check: post
-	$(PY) $(ROOT)/scripts/check_wave_tank.py $(RUNDIR) $(WORK)/gauges --toe $(TOE) --plot $(WORK)/waves.png
+	$(PY) $(ROOT)/scripts/checks/check_wave_tank.py $(RUNDIR) $(WORK)/gauges --toe $(TOE) --plot $(WORK)/waves.png

@@ -19,4 +19,4 @@ post: solve
 	$(BIN)/partvtk $(RUNDIR) --out $(WORK)/vtk --quiet
 
 check: post
-	$(PY) $(ROOT)/scripts/check_poiseuille.py $(RUNDIR) --plot $(WORK)/profiles.png
+	$(PY) $(ROOT)/scripts/checks/check_poiseuille.py $(RUNDIR) --plot $(WORK)/profiles.png

@@ -9,7 +9,7 @@
 #   make clean
 # Default dp (Sloshing_Def.xml) = 0.011625 m = 0.093 m / 8 (8 particles over the fill). Snapshots every 2.5 ms: the
 # check smooths the sensor over 4 d / c0 = 21 ms and needs 4+ samples per window.
-# The sensor rolls with the tank, so the check probes it itself (scripts/check_sloshing.py) instead
+# The sensor rolls with the tank, so the check probes it itself (scripts/checks/check_sloshing.py) instead
 # of `gauges`, whose points are fixed in space.
 CASE     ?= Sloshing
 TMAX     ?= 8
@@ -26,4 +26,4 @@ vtk:
 	$(BIN)/partvtk $(RUNDIR) --out $(WORK)/vtk --quiet
 
 check: post
-	$(PY) $(ROOT)/scripts/check_sloshing.py $(RUNDIR) --impacts $(IMPACTS) --plot $(WORK)/sensor1.png
+	$(PY) $(ROOT)/scripts/checks/check_sloshing.py $(RUNDIR) --impacts $(IMPACTS) --plot $(WORK)/sensor1.png

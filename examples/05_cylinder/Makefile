@@ -57,4 +57,4 @@ post: solve
 	$(BIN)/forces $(RUNDIR) --mk $(CYL_MK) --point 0.2,0,0.2 --out $(WORK)/forces --quiet
 
 check: post
-	$(PY) $(ROOT)/scripts/check_cylinder.py $(RUNDIR) $(WORK)/forces --plot $(WORK)/cd.png
+	$(PY) $(ROOT)/scripts/checks/check_cylinder.py $(RUNDIR) $(WORK)/forces --plot $(WORK)/cd.png

@@ -65,4 +65,4 @@ post: solve
 	$(BIN)/gauges $(RUNDIR) $(POINTS) $(LEVELS) --dry-threshold $(DRY) --out $(WORK)/gauges --quiet
 
 check: post
-	$(PY) $(ROOT)/scripts/check_dambreak3d.py $(RUNDIR) $(WORK)/gauges --plot $(WORK)/pressure.png
+	$(PY) $(ROOT)/scripts/checks/check_dambreak3d.py $(RUNDIR) $(WORK)/gauges --plot $(WORK)/pressure.png

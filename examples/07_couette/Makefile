@@ -18,4 +18,4 @@ post: solve
 	$(BIN)/partvtk $(RUNDIR) --out $(WORK)/vtk --quiet
 
 check: post
-	$(PY) $(ROOT)/scripts/check_couette.py $(RUNDIR) --plot $(WORK)/profiles.png
+	$(PY) $(ROOT)/scripts/checks/check_couette.py $(RUNDIR) --plot $(WORK)/profiles.png

@@ -1,6 +1,6 @@
 # mDBC end-to-end cases (issue 4): gencase -> solve (CPU) -> measurements against analytic
 # references. e2e_cases.cpp holds the cases; test_mdbc_e2e asserts, mdbc_e2e_report prints
-# (scripts/validate_mdbc.sh runs it for DBC / SlipMode 1 / the new mDBC and longer variants).
+# (`scripts/validate --e2e` runs it for DBC / SlipMode 1 / the new mDBC and longer variants).
 add_library(sph_mdbc_e2e STATIC e2e_cases.cpp)
 target_link_libraries(sph_mdbc_e2e PUBLIC sph_solver_testkit)
 target_include_directories(sph_mdbc_e2e PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,7 +2,7 @@
 // The mDBC end-to-end cases (issue 4): each builds its case (gencase from an XML in data/, or
 // in memory with tank_builder), runs `solve` in-process and measures what the issue checks.
 // Shared by the ctest tests (test_mdbc_e2e.cpp, which assert) and by mdbc_e2e_report (which
-// prints the numbers for scripts/validate_mdbc.sh, e.g. with DBC beside mDBC).
+// prints the numbers for `scripts/validate --e2e`, e.g. with DBC beside mDBC).
 #include <string>
 #include <vector>
 

@@ -1,5 +1,5 @@
 // Prints the measurements of one mDBC end-to-end case (tests/mdbc_e2e/e2e_cases.h) for a chosen
-// wall model and resolution; scripts/validate_mdbc.sh runs it. No pass/fail: the tests assert.
+// wall model and resolution; `scripts/validate --e2e` runs it. No pass/fail: the tests assert.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 

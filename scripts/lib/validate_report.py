@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Writes docs/VALIDATION.md (and README.md's validation section) from the run folders kept by
-scripts/validate, or from the tarballs it packs on the GPU machine. Standard library only;
-matplotlib, where importable, draws the speed-against-error plots (skipped without it).
+scripts/validate, or from the tarballs it packs into results/validation/. A set (e.g. full-gpu)
+that no source holds keeps its section of the existing report as it stands, with its plots, so
+the report can be rebuilt from the results of one set while the others' results are elsewhere.
+Standard library only; matplotlib, where importable, draws the speed-against-error plots (skipped
+without it).
 
 usage: validate_report.py [--out docs/VALIDATION.md] [--no-readme] DIR|TARBALL [DIR|TARBALL ...]"""
 import argparse
@@ -15,14 +18,14 @@ import subprocess
 import sys
 import tarfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-README_BEGIN = "<!-- validation-begin (written by scripts/validate_report.py) -->"
+README_BEGIN = "<!-- validation-begin (written by scripts/lib/validate_report.py) -->"
 README_END = "<!-- validation-end -->"
 METHOD_NAMES = {"dbc": "DBC", "mdbc": "mDBC SlipMode 1", "mdbc-noslip": "new mDBC no-slip",
                 "mdbc-freeslip": "new mDBC free-slip"}
-# The short ctest versions of three checks (issue 6, deliverable 5); ctest -R with these names runs them.
-CI_GUARDS = [  # (check, test, source, CPU seconds measured on this 2-core machine, 1 thread)
+# The short ctest versions of three checks; ctest -R with these names runs them.
+CI_GUARDS = [  # (check, test, source, CPU seconds of one run measured on a 2-core machine, 1 thread)
     ("still water (hydrostatics, rest)", "StillWater.HydrostaticPressureAndRestAfter2s", "tests/solver/test_still_water.cpp", 31),
     ("still water with the bump, new mDBC (wall pressure)", "MdbcE2e.StillWaterWithBumpIsHydrostaticAtTheWall",
      "tests/mdbc_e2e/test_mdbc_e2e.cpp", 36),
@@ -36,7 +39,7 @@ CI_GUARDS = [  # (check, test, source, CPU seconds measured on this 2-core machi
 # ---------------------------------------------------------------- reading results
 
 def read_check_csv(path):
-    """check.csv (scripts/checklib.py) as a list of dicts, or None when absent."""
+    """check.csv (scripts/checks/checklib.py) as a list of dicts, or None when absent."""
     if not os.path.isfile(path):
         return None
     with open(path, newline="") as f:
@@ -287,6 +290,9 @@ def rebuild_check_plot(s):
         return None
     args = shlex.split(cmd)
     args[0] = sys.executable
+    # runs recorded before the checks moved to scripts/checks/
+    args = [re.sub(r"/scripts/(check_\w+\.py)$", r"/scripts/checks/\1", a) if not os.path.exists(a) else a
+            for a in args]
     env = dict(os.environ, SPH_CHECK_CSV="")
     try:
         subprocess.run(args, capture_output=True, timeout=600, env=env)
@@ -437,6 +443,12 @@ def case_section(entry, case, figdir, report_dir, can_plot):
     return out
 
 
+def shown_command(cmd):
+    """A call's command without the options that only say where its files went (--report, --work,
+    --results, --no-readme): those name folders of the machine it ran on."""
+    return re.sub(r" --(?:report|work|results)(?:=| )\S+| --no-readme\b", "", cmd)
+
+
 def set_header(entry):
     info, runs = entry["info"], entry["runs"]
     wall = info.get("wall_s") or 0
@@ -452,7 +464,7 @@ def set_header(entry):
            f"- wall time of the whole set: {wall / 60:.1f} min"
            + (f" in {len(calls)} calls" if len(calls) > 1 else "") + f" (runs added up: {cpu_s / 60:.1f} min)"]
     for c in calls:
-        out.append(f"- `{c['command']}`: started {c['started']}, {c.get('wall_s', 0) / 60:.1f} min, "
+        out.append(f"- `{shown_command(c['command'])}`: started {c['started']}, {c.get('wall_s', 0) / 60:.1f} min, "
                    f"cases {', '.join(c.get('cases', [])) or '-'}")
     out += [f"- pass: {sum(s['status'] == 'pass' for s in runs)}, fail: {sum(s['status'] == 'FAIL' for s in runs)}, "
             f"errors: {sum(s['status'] == 'ERROR' for s in runs)}; new mDBC passing: "
@@ -464,33 +476,31 @@ def set_header(entry):
 def running_section():
     return ["## Running it", "",
             "```",
-            "scripts/validate --quick                  # CPU, 2 runs at a time, THREADS=1 (under 20 min here)",
+            "scripts/validate --quick                  # CPU, 2 runs at a time, THREADS=1 (about 15 min on 2 cores)",
             "scripts/validate --quick --cases 01,03    # some cases only; --jobs N, --work DIR, --list",
-            "scripts/validate --report-only out/validate/quick-cpu [more folders or tarballs]",
+            "scripts/validate --full --device gpu      # the finer spacings, on a machine with an NVIDIA GPU",
+            "scripts/validate --report-only out/validate/quick-cpu results/validation/*.tar.gz",
             "```", "",
-            "On the GPU machine (no CGAL/VTK there): `scripts/make_devkit.sh` here bundles the stripped tools "
-            "and their libraries into `build-devkit/` (about 32 MiB, carried along); there, each call under the "
-            "machine's 10 minutes a command:", "",
-            "```",
-            "SPH_BIN=build-devkit/bin scripts/validate --full --device gpu --cases 01,03 --budget 480 --prune",
-            "SPH_BIN=build-devkit/bin scripts/validate --full --device gpu --cases 04 --methods mdbc,mdbc-noslip \\",
-            "    --dps 0.0031 --budget 480 --prune   # only the runs an earlier call left out",
-            "```", "",
-            "Each call adds its cases to `out/validate/full-gpu` (kept while the machine stays warm) and packs "
-            "the report's inputs (check tables, summaries, the check plots and the gauge/force CSVs; no "
-            "snapshots) into `$OUT/validation-full-gpu-<cases>.tar.gz` after every run. Back here, "
-            "`scripts/validate --report-only out/validate/quick-cpu validation-full-gpu-*.tar.gz` writes this "
-            "report with both sets.", "",
+            "Each call adds its cases to its set's folder (`out/validate/quick-cpu`, `out/validate/full-gpu`) "
+            "and packs the report's inputs (check tables, summaries, the check plots and the gauge/force CSVs; "
+            "no snapshots) into `results/validation/validation-<set>-<cases>.tar.gz` after every run "
+            "(`--results DIR` or `$SPH_RESULTS` elsewhere). Neither folder is kept in git: the report is. "
+            "`--report-only` rebuilds it from run folders and tarballs; a set that none of them holds keeps "
+            "its section as it stands. Where the GPU machine lacks the build's libraries (CGAL, VTK), "
+            "`scripts/gpu/pack_tools` bundles the tools with them, and `SPH_BIN=<bundle>/bin "
+            "scripts/validate --full --device gpu` runs the set there; `--budget S` and `--methods`/`--dps` "
+            "split the set into calls that fit a time limit.", "",
             "The whole `--full` set is about 25 minutes of H100 time with 5-6 runs sharing the card (on "
             "2026-12-13 two calls of 9.1 and 7.4 minutes made 33 of its 36 runs; the longest single runs are "
-            "04 at dp 0.0031, about 5 minutes each when shared, and 05 at D/dp 39.3, 2.5 minutes): three calls, "
-            "e.g. `--cases 04 --jobs 3`, `--cases 01,05 --jobs 6` and `--cases 02,03,06 --jobs 6`.", ""]
+            "04 at dp 0.0031, about 5 minutes each when shared, and 05 at D/dp 39.3, 2.5 minutes); under a limit of 10 minutes a "
+            "command it takes three calls, e.g. `--cases 04 --jobs 3`, `--cases 01,05 --jobs 6` and "
+            "`--cases 02,03,06 --jobs 6`.", ""]
 
 
 def ci_section():
     out = ["## CI guards (ctest)", "",
            "Short ctest versions of the still-water, Poiseuille and dam-break checks run in CI on the CPU "
-           "(`ctest -R NAME`; CPU time of one run on this machine, one thread; the 3D SPHERIC Test 2 case has no "
+           "(`ctest -R NAME`; CPU time of one run on a 2-core machine, one thread; the 3D SPHERIC Test 2 case has no "
            "ctest of its own, its 2D dam-break counterpart guards the free-surface front):", "",
            "| check | ctest | source | CPU time |", "|---|---|---|---|"]
     out += [f"| {a} | `{b}` | `{c}` | {d} s |" for a, b, c, d in CI_GUARDS]
@@ -533,6 +543,26 @@ def update_readme(sets, figdir, primary):
     os.replace(tmp, path)
 
 
+_SET_HEADING = re.compile(r"^## (\S+): \d+ runs? on ")
+
+
+def kept_sections(report, rebuilt):
+    """{setid: lines} of the sets in the existing report that are not among `rebuilt`: each from its
+    '## <set>: N runs on ...' heading to the next '## ' heading."""
+    if not os.path.isfile(report):
+        return {}
+    with open(report) as f:
+        lines = f.read().split("\n")
+    kept, sid = {}, None
+    for line in lines:
+        if line.startswith("## "):
+            m = _SET_HEADING.match(line)
+            sid = m.group(1) if m and m.group(1) not in rebuilt else None
+        if sid:
+            kept.setdefault(sid, []).append(line)
+    return kept
+
+
 def build(sources, report, readme=True):
     """Writes the report from the sources; re-runs itself under an interpreter with matplotlib when
     this one has none. Returns 0."""
@@ -549,15 +579,18 @@ def build(sources, report, readme=True):
     report_dir = os.path.dirname(report)
     figdir = os.path.join(report_dir, "validation")
     os.makedirs(figdir, exist_ok=True)
-    order = sorted(sets, key=lambda sid: (not sid.startswith("full"), sid))
-    for sid in order:
+    kept = kept_sections(report, set(sets))
+    order = sorted(set(sets) | set(kept), key=lambda sid: (not sid.startswith("full"), sid))
+    for sid in sets:
         if can_plot:
             for f in os.listdir(figdir):
                 if f.startswith(sid + "_") and f.endswith(".png"):
                     os.remove(os.path.join(figdir, f))
     lines = ["# Validation: speed against error", "",
-             "Written by `scripts/validate` (through `scripts/validate_report.py`); do not edit by hand. Rebuild "
-             "from the kept run folders or packed results with `scripts/validate --report-only DIR|TARBALL ...`.",
+             "Written by `scripts/validate` (through `scripts/lib/validate_report.py`); do not edit by hand. Rebuild "
+             "from the kept run folders or packed results with `scripts/validate --report-only DIR|TARBALL ...` "
+             "(the results are not in git: `scripts/validate` packs them into `results/validation/`; a set that "
+             "no source holds keeps its section as it stands).",
              "",
              "Each example runs with each wall model of its `validate.cfg` at each particle spacing "
              "(`make -C examples/NN ... check`). *wall time* is the solver's (the last `walltime` of "
@@ -568,6 +601,10 @@ def build(sources, report, readme=True):
              "or 3 (free-slip); `scripts/validate` exits non-zero when one of those runs fails. DBC and mDBC "
              "SlipMode 1 failures (the gap, the wall pressure, the wall shear) are results.", ""]
     for sid in order:
+        if sid in kept:
+            lines += kept[sid]
+            print(f"validate_report: {sid}: no source given, its section kept as it stands")
+            continue
         entry = sets[sid]
         lines += set_header(entry)
         lines += [f"### Headline ({sid})", ""] + headline_table(entry) + [""]
@@ -580,7 +617,10 @@ def build(sources, report, readme=True):
     os.replace(tmp, report)
     print(f"validate_report: wrote {report}" + ("" if can_plot else " (no plots: matplotlib missing)"))
     if readme and os.path.abspath(report) == os.path.join(ROOT, "docs", "VALIDATION.md"):
-        update_readme(sets, figdir, order[0])
+        if order[0] in sets:
+            update_readme(sets, figdir, order[0])
+        else:
+            print(f"validate_report: README.md's validation section left alone (its set, {order[0]}, was kept)")
     return 0
 
 

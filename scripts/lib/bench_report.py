@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The table, CSV and floors of scripts/bench (issue 7), from its per-run "name value" files.
+"""The table, CSV and floors of scripts/bench, from its per-run "name value" files.
 
 Per step (Symplectic: two half-steps) the solver runs 2 neighbour lists, 2 interactions,
 (new mDBC) 2 boundary corrections, a predictor and a corrector. The pass times come from the
@@ -15,7 +15,7 @@ Floors (docs/PERFORMANCE.md explains the counts):
              before); every candidate of the walk
              8 FP32 (r_ij and |r_ij|^2 from the cell-relative float4 positions, v1 on)
   bytes      each array a pass must touch read or written once (see BYTES below)
-Uses only the standard library (runs on the GPU machine's python3).
+Uses only the standard library (a GPU machine may have a bare python3).
 """
 import argparse
 import csv

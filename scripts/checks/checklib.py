@@ -1,4 +1,4 @@
-"""What the example checks (scripts/check_*.py) share: reading the run's case.xml and the
+"""What the example checks (scripts/checks/check_*.py) share: reading the run's case.xml and the
 post-processing CSVs, and printing the result table (quantity, reference, result, error, tolerance, pass/fail).
 
 print_table also writes the table to WORK/check.csv (columns as TABLE_HEAD, pass = pass|FAIL),

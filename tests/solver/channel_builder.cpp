@@ -63,67 +63,56 @@ void add_ceiling(BuiltCase& bc, const TankSpec& s, double gap, ParticleType top_
   bc.cd.has_normals = true;
 }
 
+// The spec of a periodic 2D channel of gap `gap` with `across` fluid rows between the plates.
+TankSpec channel_spec(double gap, int across, int length_dp, int layers) {
+  TankSpec s;
+  s.dim = 2;
+  s.dp = gap / across;
+  s.length = length_dp * s.dp;
+  s.height = gap;
+  s.fluid_length = s.length;
+  s.fluid_height = gap;
+  s.layers = layers;
+  s.periodic_x = true;
+  s.hydrostatic_boundary = false;
+  s.domain_top = gap + 5 * s.dp;
+  return s;
+}
+
+// Laminar viscosity nu (also at the walls), Molteni DDT (no hydrostatic term to keep), mDBC.
+void set_channel_physics(CaseDescription& cd, double nu, SlipMode slip, double tmax, double tout) {
+  Parameters& p = cd.parameters;
+  p.visco_treatment = ViscoTreatment::Laminar;
+  p.visco = nu;
+  p.visco_bound_factor = 1;
+  p.density_dt = DensityDiffusion::Molteni;
+  p.boundary = BoundaryMethod::MDBC;
+  p.slip_mode = slip;
+  p.time_max = tmax;
+  p.time_out = tout;
+}
+
 }  // namespace
 
 // A periodic channel: tank_builder's periodic floor, plus a fixed ceiling of the same layers
-// above z = L.
+// above z = L, driven by the body force F along x (given as gravity).
 BuiltCase build_channel(int across, SlipMode slip, double tmax, double tout, const ChannelShape& shape) {
-  TankSpec s;
-  s.dim = 2;
-  s.dp = kChannelL / across;
+  TankSpec s = channel_spec(kChannelL, across, shape.length_dp, std::max(3, int(std::ceil(2 * shape.hdp))));
   s.hdp = shape.hdp;
-  s.length = shape.length_dp * s.dp;
-  s.height = kChannelL;
-  s.fluid_length = s.length;
-  s.fluid_height = kChannelL;
-  s.layers = std::max(3, int(std::ceil(2 * shape.hdp)));  // walls at least 2h thick
-  s.periodic_x = true;
   s.speedsound = 10;  // 100 v_max
   s.gravity = {kChannelF, 0, 0};
-  s.hydrostatic_boundary = false;
-  s.domain_top = kChannelL + 5 * s.dp;
-  BuiltCase bc = build_tank(s, [&](CaseDescription& cd) {
-    Parameters& p = cd.parameters;
-    p.visco_treatment = ViscoTreatment::Laminar;
-    p.visco = kChannelNu;
-    p.visco_bound_factor = 1;
-    p.density_dt = DensityDiffusion::Molteni;  // no hydrostatic term: the force is along x
-    p.boundary = BoundaryMethod::MDBC;
-    p.slip_mode = slip;
-    p.time_max = tmax;
-    p.time_out = tout;
-  });
+  BuiltCase bc = build_tank(s, [&](CaseDescription& cd) { set_channel_physics(cd, kChannelNu, slip, tmax, tout); });
   add_ceiling(bc, s, kChannelL, ParticleType::Fixed, 0);
   return bc;
 }
 
 // The same channel without a body force and with the ceiling sliding along the period.
 BuiltCase build_couette(int across, SlipMode slip, double tmax, double tout) {
-  TankSpec s;
-  s.dim = 2;
-  s.dp = kCouetteGap / across;
-  s.coefh = 1;           // h = sqrt(2) dp
-  s.length = 10 * s.dp;  // as examples/07_couette
-  s.height = kCouetteGap;
-  s.fluid_length = s.length;
-  s.fluid_height = kCouetteGap;
-  s.layers = 3;
-  s.periodic_x = true;
+  TankSpec s = channel_spec(kCouetteGap, across, 10, 3);  // 10 dp: as examples/07_couette
+  s.coefh = 1;                                           // h = sqrt(2) dp
   s.speedsound = 100 * kCouetteU;
   s.gravity = {0, 0, 0};
-  s.hydrostatic_boundary = false;
-  s.domain_top = kCouetteGap + 5 * s.dp;
-  BuiltCase bc = build_tank(s, [&](CaseDescription& cd) {
-    Parameters& p = cd.parameters;
-    p.visco_treatment = ViscoTreatment::Laminar;
-    p.visco = kCouetteNu;
-    p.visco_bound_factor = 1;
-    p.density_dt = DensityDiffusion::Molteni;
-    p.boundary = BoundaryMethod::MDBC;
-    p.slip_mode = slip;
-    p.time_max = tmax;
-    p.time_out = tout;
-  });
+  BuiltCase bc = build_tank(s, [&](CaseDescription& cd) { set_channel_physics(cd, kCouetteNu, slip, tmax, tout); });
   add_ceiling(bc, s, kCouetteGap, ParticleType::Moving, 12);
   MotionSegment slide;
   slide.kind = MotionKind::Rect;

@@ -175,7 +175,7 @@ void parse_parameters(const XmlDocument& doc, pugi::xml_node pn, GenCase& gc) {
   check_range(w, "ShiftCorrection", p.shift_correction, 0, 1);
   check_range(w, "TensileControl", p.tensile_control, 0, 1);
   if (p.boundary == BoundaryMethod::MDBC && p.slip_mode != SlipMode::VelZero && p.visco_bound_factor != 1)
-    gc.warnings.push_back(w + ": ViscoBoundFactor should be 1 with SlipMode 2 or 3 (DESIGN.md section 6)");
+    gc.warnings.push_back(w + ": ViscoBoundFactor should be 1 with SlipMode 2 or 3 (docs/DESIGN.md section 5.7)");
 }
 
 void parse_piston(const XmlDocument& doc, pugi::xml_node pz, GenCase& gc) {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- Still water in a 2D tank with a 45-degree bump (the seed talk's mDBC case). The tank is one
+<!-- Still water in a 2D tank with a 45-degree bump (the mDBC talk's still-water case, docs/DESIGN.md section 9.1). The tank is one
      open polyline (left wall, floor, bump, floor, right wall) with layers behind it at half-dp
      steps; normals for mDBC are derived by gencase from the drawing (no GeometryForNormals list
      needed). Fluid fills the tank up to z = 0.6 m. -->
@@ -14,7 +14,7 @@
       <speedsystem value="0" auto="true" comment="Maximum system speed (by default the dam-break propagation is used)" />
       <coefsound value="20" comment="Coefficient to multiply speedsystem" />
       <speedsound value="0" auto="true" comment="Speed of sound to use in the simulation (by default speedsound=coefsound*speedsystem)" />
-      <hdp value="2.0" comment="h = 2 dp. The seed uses 1.3 dp; at 1.3 dp the square lattice under this column rearranges during the first second (spurious speed several % of sqrt(gH) with DBC and mDBC alike: see tests/mdbc_e2e/README.md), which hides the wall effects this example is about" />
+      <hdp value="2.0" comment="h = 2 dp. The mDBC talk's case uses 1.3 dp (docs/DESIGN.md section 9.1); at 1.3 dp the square lattice under this column rearranges during the first second (spurious speed several % of sqrt(gH) with DBC and mDBC alike: see tests/mdbc_e2e/README.md), which hides the wall effects this example is about" />
       <cflnumber value="0.2" comment="Coefficient to multiply dt" />
     </constantsdef>
     <mkconfig boundcount="240" fluidcount="9" />

@@ -2,7 +2,7 @@
 <!-- 2D wave flume (x-z): a first-order piston wavemaker at x = 0, a flat floor to x = 1.2 m, then a
      1:5 sloping beach that rises above the still water level (to z = 0.14 m at x = 1.9 m).
      Waves: depth d = 0.10 m, period T = 0.6 s, height H = 0.012 m (first-order theory, the formulas
-     of /work/shared/validation/waves_piston.md): kd = 1.298, L = 0.4841 m, H/S = 1.2397,
+     of examples/02_wave_tank/reference_piston_wavemaker.md): kd = 1.298, L = 0.4841 m, H/S = 1.2397,
      stroke S = 0.00968 m, cg = 0.560 m/s; steepness H/L = 0.025 (ka = 0.078) and Ursell number
      H L^2/d^3 = 2.8, so first-order theory holds: Stokes' third-order amplitude dispersion would
      lengthen L by 0.65 %, the free second harmonic is 7 % of the first and does not enter the

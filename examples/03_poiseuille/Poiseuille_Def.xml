@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- Transient plane Poiseuille flow (Morris, Fox & Zhu 1997) in fast units, 2D (x-z):
      fluid at rest between two plates, driven from t = 0 by a body force F along x (given as
-     gravity), periodic in x.  Series solution: /work/shared/validation/poiseuille_morris1997.md.
+     gravity), periodic in x.  Series solution: examples/03_poiseuille/reference_morris1997.md.
      Units: L = 1 m between the interfaces (at the default dp = 0.04 m: 25 particles across),
      nu = 0.1 m^2/s, F = 0.08 m/s^2  ->  v_max = F L^2 / (8 nu) = 0.1 m/s, Re = v_max L / nu = 1,
      slowest mode decays with L^2 / (pi^2 nu) = 1.013 s.

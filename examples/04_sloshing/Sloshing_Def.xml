@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- Sloshing, water, lateral impact: SPHERIC Test 10 (Souto-Iglesias, Botia-Vera et al.),
-     /work/shared/validation/spheric_test10_lateral_water.md, run in 2D (x-z).
+     examples/04_sloshing/reference_spheric_test10.md, run in 2D (x-z).
      Tank 900 x 508 mm (inner faces at x = -0.45, 0.45 m, z = 0, 0.508 m), closed, filled to
      93 mm. The whole tank rolls about the y axis through the centre of its bottom (0, 0, 0):
      4 degrees, period T = 1.63 s, from roll_angle.csv (a sinusoid with a (1 - cos) ramp over the

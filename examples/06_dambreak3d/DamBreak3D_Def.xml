@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- 3D dam break with a box obstacle: SPHERIC Test 2 (Kleefsman et al. 2005, MARIN experiment),
-     /work/shared/validation/spheric_test2_kleefsman2005.md.
+     examples/06_dambreak3d/reference_kleefsman2005.md.
      Tank 3.22 x 1.0 x 1.0 m (inner faces at x = 0, 3.22, y = 0, 1, z = 0), open at the top.
      Water column x in [1.992, 3.22], full width, 0.55 m high, released at t = 0.
      Box obstacle (0.6635, 0.2955, 0) - (0.8245, 0.6985, 0.161): its face x = 0.8245 meets the

@@ -1,4 +1,4 @@
-// mDBC normals against analytic closest-point vectors (box tank, the seed's bump, cylinders),
+// mDBC normals against analytic closest-point vectors (box tank, the mDBC talk's bump, cylinders),
 // and ghost nodes of the shipped still-water cases inside the tank.
 #include <gtest/gtest.h>
 
@@ -111,8 +111,8 @@ TEST(GencaseNormals, BoxTank3DCornerIsDiagonal) {
 }
 
 namespace {
-// The seed's spacing, for which these checks were written: StillWater_Def.xml itself says 0.02
-// (the example's run), StillWater3D_Def.xml 0.01.
+// The mDBC talk's spacing (docs/DESIGN.md section 9.1), for which these checks were written:
+// StillWater_Def.xml itself says 0.02 (the example's run), StillWater3D_Def.xml 0.01.
 const std::optional<double> kSeedDp = 0.01;
 
 double bump_floor(double x) {

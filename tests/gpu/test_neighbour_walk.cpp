@@ -143,7 +143,7 @@ TEST_P(GpuNeighbourWalk, FluidCellsSkipOnlyRowsWithoutFluid) {
   if (GetParam().len_x == 0) EXPECT_LT(calls_skipping, calls_plain * 3 / 4);
 }
 
-// Integration in cell-relative float (DESIGN.md section 5): 10^5 steps of a particle re-binned
+// Integration in cell-relative float (docs/DESIGN.md section 7.3): 10^5 steps of a particle re-binned
 // at every step as the solver does. Each store rounds once to the float grid of an offset below
 // two cells, so the error is bounded by steps * 2^-24 * 2 cells whatever the domain size: the
 // same at 9000 dp from the origin as at 0 (global float positions would carry 2^-24 * 10^4 dp

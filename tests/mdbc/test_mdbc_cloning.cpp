@@ -33,7 +33,7 @@ void check_clone(const CloneCase& cc, double coefsound) {
   const Vec3d gravity(0, 0, -kG);
   const Vec3d g_minus_a = gravity - cc.accel;
   EosCoeffs<double> eos;
-  const double c0 = coefsound * std::sqrt(kG * kDepth);  // 10: the smallest c0 DESIGN.md section 4 allows
+  const double c0 = coefsound * std::sqrt(kG * kDepth);  // 10: the smallest c0 docs/DESIGN.md section 2.4 allows
   eos.rho0 = kRho0; eos.gamma = 7; eos.B = c0 * c0 * kRho0 / 7; eos.inv_rho0 = 1 / kRho0;
   std::vector<FluidPoint> fluid = mdbc_test::lattice(2, kDp, cc.offset, cc.iface, 10, [&](const Vec3d& x) {
     return dot(Vec3d(x - cc.iface), cc.nhat) > 1e-9;
@@ -65,7 +65,7 @@ const double s2 = std::sqrt(0.5);
 TEST(MdbcCloning, StillWaterFloor) {
   for (double cs : {10.0, 20.0}) check_clone({"floor", {0, 0, 1}, {0, 0, 0}, {0, 0, 0.5}, {0, 0, 0}}, cs);
 }
-// The seed's bump: its left face rises at 45 degrees (0.85, 0) -> (1.1, 0.25).
+// The mDBC talk's bump (docs/DESIGN.md section 9.1): its left face rises at 45 degrees (0.85, 0) -> (1.1, 0.25).
 TEST(MdbcCloning, StillWaterBumpSlope) {
   for (double cs : {10.0, 20.0}) check_clone({"bump-slope", {-s2, 0, s2}, {0, 0, 0}, {0.5, 0, 0.5}, {0, 0, 0}}, cs);
 }

@@ -26,7 +26,7 @@ struct RunInfo {
   std::string out_dir;
 };
 
-// Still water 1 m deep in the 2D tank with the seed's bump (data/still_water_bump.xml).
+// Still water 1 m deep in the 2D tank with the mDBC talk's bump (data/still_water_bump.xml).
 struct StillWaterResult {
   RunInfo run;
   double H = 0;                        // free surface of the initial lattice (top particle + dp/2)

@@ -1,4 +1,4 @@
-// Motions: the piston stroke against the worked values of waves_piston.md (Biesel transfer
+// Motions: the piston stroke against the worked values of reference_piston_wavemaker.md (Biesel transfer
 // function); velocities and accelerations of every motion against finite differences of its
 // position; the per-step rigid increments reproduce the absolute motion; moving DBC walls in a
 // run follow their motion; a wall sliding along a periodic axis stays in the period.

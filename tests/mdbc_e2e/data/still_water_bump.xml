@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8" ?>
-<!-- mDBC end-to-end test: still water 1 m deep in a 2D tank 1.2 m long with the seed's
+<!-- mDBC end-to-end test: still water 1 m deep in a 2D tank 1.2 m long with the mDBC talk's
      45-degree bump (0.25 m high), dp = 1/30 m (30 particles over the depth; scripts/validate_mdbc.sh also runs 0.025), h = 2 dp, c0 = 20 sqrt(gH).
      Boundary=2 SlipMode=2 (the test overrides the wall model with RunOptions::boundary). -->
 <case>

@@ -9,7 +9,7 @@
      the lattice passes through z = 0 (pointmin z = -0.093) and the fill is n whole rows, i.e.
      93 mm of water. The side walls lie on the lattice nodes nearest to x = +-0.45 m (pointmin
      x = -0.558 m = -6 x 0.093): the tank is 900 mm long within dp (the check prints it).
-     Pressure sensor 1: left wall, z = 93 mm; the check (scripts/check_sloshing.py) probes it
+     Pressure sensor 1: left wall, z = 93 mm; the check (scripts/checks/check_sloshing.py) probes it
      in the tank's frame, one dp in front of the drawn wall face.
      As in DualSPHysics the first wall row lies on the drawn faces and the fluid/wall interface
      dp/2 in front of them (the fluid domain is dp/2 smaller per wall than drawn; the fill is
@@ -85,7 +85,7 @@
       <parameter key="DtFixed" value="0" units_comment="seconds" />
       <parameter key="DtAllParticles" value="0" />
       <parameter key="TimeMax" value="8" comment="about five periods: the first four impacts on the left wall" units_comment="seconds" />
-      <parameter key="TimeOut" value="0.0025" comment="400 Hz at the sensor: the check smooths it over 4 d / c0 = 21 ms (scripts/check_sloshing.py)" units_comment="seconds" />
+      <parameter key="TimeOut" value="0.0025" comment="400 Hz at the sensor: the check smooths it over 4 d / c0 = 21 ms (scripts/checks/check_sloshing.py)" units_comment="seconds" />
       <parameter key="RhopOutMin" value="700" units_comment="kg/m^3" />
       <parameter key="RhopOutMax" value="1300" units_comment="kg/m^3" />
       <simulationdomain comment="the tank swings by 4 degrees: its corners move up to 3 cm">

@@ -16,6 +16,19 @@ option(SPH_BUILD_GENCASE "Build gencase (needs CGAL and VTK)" ON)
 option(SPH_BUILD_POSTPROC "Build partvtk, gauges, forces (needs VTK)" ON)
 option(SPH_BUILD_SOLVER "Build solve" ON)
 option(SPH_BUILD_TESTS "Build the tests" ON)
+# Checking builds (scripts/sanitize, scripts/fuzz): AddressSanitizer + UndefinedBehaviorSanitizer
+# on everything; SPH_BUILD_FUZZ (clang) adds the libFuzzer targets of tests/fuzz.
+option(SPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(SPH_BUILD_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
+if(SPH_BUILD_FUZZ)
+  add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link,address,undefined;-fno-omit-frame-pointer;-g>")
+  add_link_options(-fsanitize=address,undefined)
+elseif(SPH_SANITIZE)
+  # -fno-sanitize-recover: a UB report fails the test instead of printing and going on.
+  add_compile_options(
+    "$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=address,undefined;-fno-sanitize-recover=undefined;-fno-omit-frame-pointer;-g>")
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 set(SPH_HAVE_CUDA OFF)
 if(SPH_ENABLE_CUDA)
@@ -78,6 +91,9 @@ if(SPH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+if(SPH_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 # Benchmark tools (scripts/bench): after tests/, whose tank builder the case builder reuses.
 add_subdirectory(bench)

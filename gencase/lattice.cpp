@@ -31,6 +31,12 @@ void Lattice::range(const Bounds& b, int lo[3], int hi[3]) const {
   }
 }
 
+namespace {
+double node_limit = 1.5e9;
+}  // namespace
+
+void set_lattice_node_limit(double nodes) { node_limit = nodes; }
+
 Lattice make_lattice(const Vec3d& pmin, const Vec3d& pmax, double dp) {
   if (!(dp > 0)) fail("definition dp must be > 0, got ", dp);
   Lattice lat;
@@ -44,8 +50,9 @@ Lattice make_lattice(const Vec3d& pmin, const Vec3d& pmax, double dp) {
     lat.n[a] = int(std::floor(span / dp + 1e-6)) + 1;
     total *= lat.n[a];
   }
-  if (total > 1.5e9)
-    fail("definition: the domain holds ", total, " lattice nodes at dp ", dp, " (at most 1.5e9); shrink pointmin/pointmax or raise dp");
+  if (!(total <= node_limit))
+    fail("definition: the domain holds ", total, " lattice nodes at dp ", dp, " (at most ", node_limit,
+         "); shrink pointmin/pointmax or raise dp");
   lat.tag.assign(size_t(total), 0);
   return lat;
 }

@@ -36,7 +36,10 @@ struct Lattice {
 };
 
 // Builds the lattice for definition pointmin/pointmax/dp (2D when pointmin.y == pointmax.y).
+// Refuses more nodes than the limit (1.5e9 by default: 3 GB of tags).
 Lattice make_lattice(const Vec3d& pmin, const Vec3d& pmax, double dp);
+// The node limit of make_lattice (the fuzz target lowers it so an input cannot ask for GBs).
+void set_lattice_node_limit(double nodes);
 
 enum class DrawMode { Full, Face, Solid };
 

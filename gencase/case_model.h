@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/case_checks.h"
 #include "common/case_description.h"
 #include "common/xml_util.h"
 #include "gencase/initials.h"
@@ -58,6 +59,8 @@ struct GenCase {
   DomainBound dom_min[3], dom_max[3];
   std::vector<InitialVelocity> initials;  // casedef/initials
   std::vector<std::string> warnings;
+  // Where each resolved value's input was given (file:line), for the case validation's messages.
+  CaseOrigin origin;
 };
 
 // Parses the case and draws it on the lattice. `dp_override` replaces definition/dp.

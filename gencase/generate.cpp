@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/case_checks.h"
 #include "common/error.h"
 #include "gencase/simulation_domain.h"
 
@@ -108,13 +109,17 @@ Generated generate(GenCase& gc, const std::string& name) {
   resolve_simulation_domain(gc, box, cd.parameters);
   check_periodic_seams(gc, cd.parameters, box);
 
+  // The case as it will be written (normals come next, for every boundary particle when
+  // with_normals), checked as solve checks every case it reads.
+  cd.has_normals = g.with_normals;
+  for (std::string& w : validate_case(cd, gc.origin, &pa)) gc.warnings.push_back(std::move(w));
+
   if (g.with_normals) {
     auto region = fluid_region(lat, gc.slot_is_fluid, box);
     uint64_t nb = cd.count_of(ParticleType::Fixed) + cd.count_of(ParticleType::Moving);
     std::vector<size_t> bnodes(nodes.begin(), nodes.begin() + nb);
     auto n = compute_normals(gc, region, bnodes, c.h, &g.normals);
     std::copy(n.begin(), n.end(), pa.normal.begin());
-    cd.has_normals = true;
   } else {
     auto region = fluid_region(lat, gc.slot_is_fluid, box);
     fluid_sides(gc, region);  // for the warning on layers toward the fluid

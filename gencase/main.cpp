@@ -4,6 +4,8 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
+#include <string>
 
 #include "common/case_description.h"
 #include "common/error.h"
@@ -98,7 +100,9 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     if (progress_open) std::cout << " failed\n" << std::flush;
-    std::cerr << "gencase: error: " << e.what() << "\n";
+    // One line per failure (the case validation reports every value it refuses).
+    std::istringstream lines(e.what());
+    for (std::string line; std::getline(lines, line);) std::cerr << "gencase: error: " << line << "\n";
     std::error_code ec;
     for (const auto& p : {xml, bin, vtu}) fs::remove(p, ec);
     if (!csv.empty()) fs::remove(csv, ec);

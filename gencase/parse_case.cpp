@@ -66,11 +66,8 @@ void parse_constants(const XmlDocument& doc, pugi::xml_node cn, GenCase& gc) {
       check_attributes(doc, e, {"x", "y", "z"});
       c.gravity = attr_vec3(doc, e);
     } else if (n == "rhop0") c.rho0 = value_of(doc, e);
-    else if (n == "rhopgradient") {
-      c.rhopgradient = int(value_of(doc, e));
-      if (c.rhopgradient != 1 && c.rhopgradient != 2)
-        fail(doc.where(e), ": rhopgradient ", c.rhopgradient, " is not supported (1: rho0, 2: water column)");
-    } else if (n == "hswl") gc.hswl_given = value_or_auto(doc, e);
+    else if (n == "rhopgradient") c.rhopgradient = int(value_of(doc, e));  // 1 or 2: common/case_checks.h
+    else if (n == "hswl") gc.hswl_given = value_or_auto(doc, e);
     else if (n == "gamma") c.gamma = value_of(doc, e);
     else if (n == "speedsystem") gc.speedsystem_given = value_or_auto(doc, e);
     else if (n == "coefsound") c.coefsound = value_of(doc, e);
@@ -92,6 +89,14 @@ void parse_constants(const XmlDocument& doc, pugi::xml_node cn, GenCase& gc) {
                                     "massfluid"});
     }
   }
+  // The resolved constants' inputs, for the case validation (common/case_checks.h).
+  auto& where = gc.origin.fields;
+  for (const char* key : {"rhopgradient", "gamma", "cflnumber", "gravity"})
+    if (auto e = cn.child(key)) where[key] = doc.where(e);
+  if (auto e = cn.child("rhop0")) where["rho0"] = doc.where(e);
+  if (auto e = cn.child(c.hdp > 0 ? "hdp" : "coefh")) where["h"] = doc.where(e);
+  for (const char* input : {"hswl", "speedsystem", "coefsound", "speedsound"})  // c0's inputs: the last given
+    if (auto e = cn.child(input)) where["c0"] = doc.where(e);
   if (c.hdp > 0 && cn.child("coefh"))
     gc.warnings.push_back(doc.where(cn.child("hdp")) + ": both coefh and hdp are given; hdp is used (h = hdp*dp)");
 }
@@ -540,6 +545,8 @@ GenCase load_case(const std::string& path, std::optional<double> dp_override) {
   gc.cd.point_max = pmax;
   gc.cd.constants.dp = dp;
   gc.cd.constants.dim = gc.lat.dim;
+  gc.origin.file = path;
+  gc.origin.fields["dp"] = dp_override ? "--dp" : doc.where(def);
 
   // Execution first (parameters decide normals and the motion horizon), then motion, geometry.
   if (auto ex = root.child("execution")) parse_execution(doc, ex, gc);

@@ -22,10 +22,6 @@ std::function<void(const std::string&, const std::string&)> setter(T& dst) {
   };
 }
 
-void check_range(const std::string& where, const std::string& key, long long v, long long lo, long long hi) {
-  if (v < lo || v > hi) fail(where, ": parameter ", key, " = ", v, " out of range ", lo, "..", hi);
-}
-
 DomainBound parse_domain_value(const std::string& where, std::string s) {
   std::string t;
   for (char c : s)
@@ -135,6 +131,7 @@ void parse_parameters(const XmlDocument& doc, pugi::xml_node pn, GenCase& gc) {
                               : DomainBound{};
           b.where = doc.where(n);
         }
+        gc.origin.fields[n.name()] = doc.where(n);  // "posmin", "posmax"
       }
       continue;
     }
@@ -163,19 +160,10 @@ void parse_parameters(const XmlDocument& doc, pugi::xml_node pn, GenCase& gc) {
     std::string near = nearest_name(key, all);
     fail(where, ": unknown parameter '", key, "'", near.empty() ? "" : "; did you mean '" + near + "'?");
   }
-  const std::string w = doc.where(pn);
   resolve_periodicity(given, gc.lat.dim, p);
-  check_range(w, "Boundary", int(p.boundary), 1, 2);
-  check_range(w, "SlipMode", int(p.slip_mode), 1, 3);
-  check_range(w, "StepAlgorithm", int(p.step_algorithm), 1, 2);
-  check_range(w, "Kernel", int(p.kernel), 1, 2);
-  check_range(w, "ViscoTreatment", int(p.visco_treatment), 1, 3);
-  check_range(w, "DensityDT", int(p.density_dt), 0, 3);
-  check_range(w, "Shifting", p.shifting, 0, 3);
-  check_range(w, "ShiftCorrection", p.shift_correction, 0, 1);
-  check_range(w, "TensileControl", p.tensile_control, 0, 1);
-  if (p.boundary == BoundaryMethod::MDBC && p.slip_mode != SlipMode::VelZero && p.visco_bound_factor != 1)
-    gc.warnings.push_back(w + ": ViscoBoundFactor should be 1 with SlipMode 2 or 3 (DESIGN.md section 6)");
+  // The values' ranges are checked on the resolved case (common/case_checks.h, from generate()),
+  // as solve checks every case it reads; these lines name where each key was given.
+  for (const auto& [key, where] : given) gc.origin.fields[key == "PartsOutMax" ? "PartOutMax" : key] = where;
 }
 
 void parse_piston(const XmlDocument& doc, pugi::xml_node pz, GenCase& gc) {

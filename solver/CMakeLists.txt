@@ -8,12 +8,16 @@ add_library(sph_solver STATIC
   cpu/cpu_mdbc.cpp
   cpu/cpu_probe.cpp
   cpu/cpu_shifting.cpp
+  run/integrator.cpp
   run/motion_driver.cpp
   run/output.cpp
   run/output_schedule.cpp
   run/probe_log.cpp
   run/progress.cpp
-  run/simulation.cpp)
+  run/simulation.cpp
+  run/snapshot_writer.cpp
+  run/symplectic.cpp
+  run/verlet.cpp)
 target_include_directories(sph_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_solver PUBLIC sph_common OpenMP::OpenMP_CXX)
 # -fno-math-errno: sqrtf becomes one instruction (errno is never read).

@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <sstream>
+#include <string>
 
 #include "common/cli_values.h"
 #include "common/error.h"
@@ -12,11 +14,14 @@ int main(int argc, char** argv) {
   sph::RunOptions opt;
   std::vector<std::string> positional;
   CLI::App app{
-      "solve: weakly compressible SPH time loop (DBC walls, Symplectic/Verlet, CPU or CUDA backend).\n"
+      "solve: weakly compressible SPH time loop (DBC, mDBC or new mDBC walls as the case's Boundary and SlipMode\n"
+      "ask, or --boundary; Symplectic or Verlet; CPU or CUDA backend).\n"
       "  solve CASEDIR/CASE OUTDIR [options]       run the case CASEDIR/CASE.xml made by gencase\n"
       "  solve --restart OUTDIR/Part_NNNN [CASEDIR/CASE] OUTDIR2   continue a run from a snapshot\n"
       "Writes OUTDIR/case.xml, Part_NNNN.bin every TimeOut (and every DT of --tout-window), runlog.csv,\n"
-      "excluded.csv, and with --probe probes.csv (pressure at points at the start of every --probe-every-th step)."};
+      "excluded.csv, and with --probe probes.csv (pressure at points at the start of every --probe-every-th step).\n"
+      "The case's values are checked first, as gencase checks them (docs/FORMATS.md): each refused value exits 1\n"
+      "with a line naming the file (or the option that overrides it), the key, the value and what is allowed."};
   app.add_option("paths", positional, "CASEDIR/CASE (the case XML without .xml) and OUTDIR; with --restart, "
                                       "only OUTDIR is needed")
       ->expected(1, 2);
@@ -41,8 +46,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> probes;
   app.add_option("--probe", probes,
                  "X,Y,Z: a pressure probe (m); repeat for more. Its gauge pressure (Pa), SPH-interpolated over the "
-                 "fluid as gauges does, goes to OUTDIR/probes.csv (columns P0, P1, ... in the order given; an empty "
-                 "cell when dry) at the start of every --probe-every-th time step; on a restart give the same probes")
+                 "fluid as gauges does, goes to OUTDIR/probes.csv (header time,P0,P1,...: P0 is the first --probe, "
+                 "P1 the second, and so on, as the file's '# Pk at x=... y=... z=... m' lines say; an empty cell when "
+                 "dry) at the start of every --probe-every-th time step; on a restart give the same probes")
       ->allow_extra_args(false);
   std::string probe_every = "1", probe_dry = "0.5";
   app.add_option("--probe-every", probe_every, "sample the probes every N time steps (default 1: every step)");
@@ -77,7 +83,9 @@ int main(int argc, char** argv) {
   try {
     sph::run_simulation(opt);
   } catch (const sph::Error& e) {
-    std::fprintf(stderr, "solve: error: %s\n", e.what());
+    // One line per failure (the case validation reports every value it refuses).
+    std::istringstream lines(e.what());
+    for (std::string line; std::getline(lines, line);) std::fprintf(stderr, "solve: error: %s\n", line.c_str());
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "solve: internal error: %s\n", e.what());

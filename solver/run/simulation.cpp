@@ -4,23 +4,28 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <future>
+#include <optional>
 
+#include "common/case_checks.h"
 #include "common/case_description.h"
 #include "common/error.h"
 #include "common/particle_file.h"
 #include "solver/backend.h"
+#include "solver/run/integrator.h"
 #include "solver/run/motion_driver.h"
 #include "solver/run/output.h"
 #include "solver/run/output_schedule.h"
 #include "solver/run/probe_log.h"
 #include "solver/run/progress.h"
+#include "solver/run/snapshot_writer.h"
 
 namespace sph {
 
 namespace fs = std::filesystem;
 
 namespace {
+
+// ---- The wall model: (Boundary, SlipMode) and `solve --boundary` -> the solver's model.
 
 const char* name_of(BoundModel b, SlipMode s) {
   if (b == BoundModel::DBC) return "DBC (Boundary=1)";
@@ -50,6 +55,10 @@ void apply_boundary_override(Parameters& p, const std::string& b) {
     fail("--boundary: expected dbc, mdbc, mdbc-noslip or mdbc-freeslip, got '", b, "'");
   }
 }
+
+// Whether the wall model corrects the boundary before the Symplectic corrector's interaction
+// too: the new mDBC does; SlipMode 1 corrects before the predictor only (DBC: never).
+bool corrects_in_corrector(BoundModel b) { return b == BoundModel::MdbcNew; }
 
 // The wall model at start-up: the case's choice, the override, and how many boundary particles
 // have a normal (mDBC) or none (DBC: both kinds mix in one case).
@@ -81,42 +90,21 @@ void print_boundmode_summary(const uint64_t (&last)[kBoundModeCount], const uint
   std::printf("\n");
 }
 
-// Particle shifting (physics/shifting.h) with DualSPHysics's keys and modes.
-void check_shifting(const Parameters& par, int dim) {
-  if (par.shifting < 0 || par.shifting > 3)
-    fail("Shifting = ", par.shifting, ": expected 0 (none), 1 (ignore boundaries), 2 (ignore fixed boundaries) or ",
-         "3 (full)");
-  if (par.shift_correction != 0 && par.shift_correction != 1)
-    fail("ShiftCorrection = ", par.shift_correction, ": expected 0 (the shift leaves the density as it is, as ",
-         "DualSPHysics) or 1 (the density is corrected for the shift)");
-  if (par.shifting == 0) return;
-  if (par.step_algorithm != StepAlgorithm::Symplectic)
-    fail("Shifting = ", par.shifting, " needs StepAlgorithm = 2 (Symplectic): the shift is applied in the ",
-         "Symplectic corrector; the case has StepAlgorithm = 1 (Verlet)");
-  if (!(par.shift_tfs >= 0 && par.shift_tfs < dim))
-    fail("ShiftTFS = ", par.shift_tfs, ": expected 0 (no free-surface check) or a threshold on the position ",
-         "divergence from 0 to below ", dim, " (", dim, "D; typically 1.5 in 2D, 2.75 in 3D)");
-  if (!std::isfinite(par.shift_coef))
-    fail("ShiftCoef = ", par.shift_coef, ": expected a finite number (DualSPHysics's default -2)");
-}
+// ---- Load and validate.
 
-const char* shift_mode_name(int mode) {
-  static const char* names[] = {"none", "ignore boundaries", "ignore fixed boundaries", "full"};
-  return mode >= 0 && mode <= 3 ? names[mode] : "?";
-}
+struct Loaded {
+  CaseDescription cd;
+  ParticleFile pf;
+  std::string case_file;  // the case XML read: CASEDIR/CASE.xml, or OUTDIR/case.xml on a restart
+  bool restart = false;
+  std::string restart_dir;
+};
 
 std::string with_suffix(std::string s, const char* suffix) {
   const std::string suf(suffix);
   if (s.size() < suf.size() || s.compare(s.size() - suf.size(), suf.size(), suf) != 0) s += suf;
   return s;
 }
-
-struct Loaded {
-  CaseDescription cd;
-  ParticleFile pf;
-  bool restart = false;
-  std::string restart_dir;
-};
 
 Loaded load(const RunOptions& opt) {
   Loaded l;
@@ -126,15 +114,16 @@ Loaded load(const RunOptions& opt) {
     l.restart = true;
     l.restart_dir = fs::path(snap).parent_path().string();
     if (l.restart_dir.empty()) l.restart_dir = ".";
-    l.cd = read_case_xml((fs::path(l.restart_dir) / "case.xml").string());
+    l.case_file = (fs::path(l.restart_dir) / "case.xml").string();
+    l.cd = read_case_xml(l.case_file);
     l.pf = read_particle_file(snap);
     if (l.pf.info.part < 0) fail(snap, ": not a solver snapshot (part number ", l.pf.info.part, ")");
   } else {
     if (opt.case_path.empty()) fail("no case given (solve CASEDIR/CASE OUTDIR)");
-    const std::string xml = with_suffix(opt.case_path, ".xml");
-    if (!fs::exists(xml)) fail(xml, ": case file not found");
-    l.cd = read_case_xml(xml);
-    const fs::path pfile = fs::path(xml).parent_path() / l.cd.particles_file;
+    l.case_file = with_suffix(opt.case_path, ".xml");
+    if (!fs::exists(l.case_file)) fail(l.case_file, ": case file not found");
+    l.cd = read_case_xml(l.case_file);
+    const fs::path pfile = fs::path(l.case_file).parent_path() / l.cd.particles_file;
     l.pf = read_particle_file(pfile.string());
     if (l.pf.particles.size() != l.cd.particle_count)
       fail(pfile.string(), ": holds ", l.pf.particles.size(), " particles, the case says ", l.cd.particle_count);
@@ -144,6 +133,34 @@ Loaded load(const RunOptions& opt) {
   return l;
 }
 
+// The wall model the case asks for and the one that runs.
+struct Walls {
+  BoundModel case_model = BoundModel::DBC, model = BoundModel::DBC;
+  SlipMode case_slip = SlipMode::VelZero;
+};
+
+// The command line's overrides of the case (--tmax, --tout, --boundary), each noted in
+// `origin` so that the validation names the option rather than the file.
+Walls apply_overrides(const RunOptions& opt, CaseDescription& cd, CaseOrigin& origin) {
+  Parameters& par = cd.parameters;
+  if (opt.tmax) par.time_max = *opt.tmax, origin.fields["TimeMax"] = "--tmax";
+  if (opt.tout) par.time_out = *opt.tout, origin.fields["TimeOut"] = "--tout";
+  Walls w;
+  w.case_model = bound_model(par);
+  w.case_slip = par.slip_mode;
+  apply_boundary_override(par, opt.boundary);
+  if (!opt.boundary.empty()) origin.fields["Boundary"] = origin.fields["SlipMode"] = "--boundary " + opt.boundary;
+  w.model = bound_model(par);
+  return w;
+}
+
+// The shared case validation (common/case_checks.h) on the case as it will run, and the
+// particles of a fresh run; its warnings go to stderr.
+void validate(const Loaded& l, const CaseOrigin& origin) {
+  for (const std::string& w : validate_case(l.cd, origin, l.restart ? nullptr : &l.pf.particles))
+    std::fprintf(stderr, "solve: warning: %s\n", w.c_str());
+}
+
 void check_probe_options(const RunOptions& opt) {
   if (opt.probe_every < 1) fail("--probe-every: expected a whole number of steps >= 1, got ", opt.probe_every);
   if (!(opt.probe_dry >= 0) || !std::isfinite(opt.probe_dry))
@@ -151,6 +168,44 @@ void check_probe_options(const RunOptions& opt) {
   for (const Vec3d& x : opt.probes)
     if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
       fail("--probe: expected finite coordinates x,y,z (m), got ", x.x, ",", x.y, ",", x.z);
+}
+
+// ---- Set up.
+
+DeviceKind device_kind(const RunOptions& opt) {
+  if (opt.device == "gpu") return DeviceKind::Gpu;
+  if (opt.device == "auto") {
+    const DeviceKind kind = gpu_backend_available() ? DeviceKind::Gpu : DeviceKind::Cpu;
+    if (kind == DeviceKind::Cpu && !opt.quiet)
+      std::fprintf(stderr, "solve: no CUDA device found (or this build has no CUDA backend); running on the CPU\n");
+    return kind;
+  }
+  if (opt.device != "cpu") fail("--device: expected cpu or gpu, got '", opt.device, "'");
+  return DeviceKind::Cpu;
+}
+
+ExclusionLimits exclusion_limits(const CaseDescription& cd) {
+  ExclusionLimits e;
+  e.domain_min = cd.parameters.domain_min;
+  e.domain_max = cd.parameters.domain_max;
+  e.check_x = !cd.parameters.periodic_x;
+  e.check_y = cd.constants.dim == 3 && !cd.parameters.periodic_y;
+  e.check_z = true;
+  e.rho_min = float(cd.parameters.rhop_out_min);
+  e.rho_max = float(cd.parameters.rhop_out_max);
+  return e;
+}
+
+BackendSetup backend_setup(const RunOptions& opt, const CaseDescription& cd, BoundModel bmodel,
+                           const MotionDriver& motion) {
+  BackendSetup setup;
+  setup.physics = make_physics_params(cd, bmodel);
+  setup.algorithm = cd.parameters.step_algorithm;
+  setup.exclusion = exclusion_limits(cd);
+  setup.dt_all_particles = cd.parameters.dt_all_particles != 0;
+  setup.motion_of_mk = motion.motion_of_mk();
+  setup.threads = opt.threads;
+  return setup;
 }
 
 // The probe points as the backend takes them: 2D cases live in the x-z plane, so points move
@@ -166,16 +221,221 @@ std::vector<Vec3d> probe_points(const RunOptions& opt, const ParticleArrays& p, 
   return pts;
 }
 
-ExclusionLimits exclusion_limits(const CaseDescription& cd) {
-  ExclusionLimits e;
-  e.domain_min = cd.parameters.domain_min;
-  e.domain_max = cd.parameters.domain_max;
-  e.check_x = !cd.parameters.periodic_x;
-  e.check_y = cd.constants.dim == 3 && !cd.parameters.periodic_y;
-  e.check_z = true;
-  e.rho_min = float(cd.parameters.rhop_out_min);
-  e.rho_max = float(cd.parameters.rhop_out_max);
-  return e;
+const char* shift_mode_name(int mode) {
+  static const char* names[] = {"none", "ignore boundaries", "ignore fixed boundaries", "full"};
+  return mode >= 0 && mode <= 3 ? names[mode] : "?";
+}
+
+void print_start(const RunOptions& opt, const Loaded& l, const Walls& walls, const std::string& backend) {
+  const CaseDescription& cd = l.cd;
+  const Parameters& par = cd.parameters;
+  const char* dims = cd.constants.dim == 2 ? "2D" : "3D";
+  std::printf("solve: case %s (%s), %zu particles (%llu fluid), %s, %s, %s kernel, backend %s\n", cd.name.c_str(),
+              dims, l.pf.particles.size(), (unsigned long long)cd.count_of(ParticleType::Fluid),
+              name_of(walls.model, par.slip_mode),
+              par.step_algorithm == StepAlgorithm::Symplectic ? "Symplectic" : "Verlet",
+              par.kernel == KernelType::Wendland ? "Wendland" : "cubic spline", backend.c_str());
+  print_walls(l.pf.particles, cd.has_normals, name_of(walls.case_model, walls.case_slip), opt.boundary, walls.model);
+  if (par.shifting != 0)
+    std::printf("solve: particle shifting: Shifting = %d (%s), A = |ShiftCoef| = %g, ShiftTFS = %g%s, at most "
+                "0.1 dp per step, ShiftCorrection = %d (%s)\n",
+                par.shifting, shift_mode_name(par.shifting), std::fabs(par.shift_coef), par.shift_tfs,
+                par.shift_tfs > 0 ? "" : " (no free-surface check)", par.shift_correction,
+                par.shift_correction ? "density corrected for the shift" : "density not corrected");
+  if (par.tensile_control)
+    std::printf("solve: tensile instability control (TensileControl = 1): p_j - p_i where p_i < 0\n");
+  if (l.restart)
+    std::printf("solve: restart from %s at t = %.6g s, step %llu\n", opt.restart.c_str(), l.pf.info.time,
+                (unsigned long long)l.pf.info.step);
+}
+
+// ---- The run: the backend and what the loop writes, between set-up and summary.
+
+std::unique_ptr<Backend> set_up_backend(const RunOptions& opt, const CaseDescription& cd, BoundModel bmodel,
+                                        const MotionDriver& motion) {
+  std::unique_ptr<Backend> b = make_backend(device_kind(opt));
+  b->setup(backend_setup(opt, cd, bmodel, motion));
+  return b;
+}
+
+class Run {
+ public:
+  // The backend set up and loaded, OUTDIR's case.xml and logs opened (a restart keeps their
+  // rows up to the snapshot), the start-up lines printed; `l`'s particles move to the backend.
+  Run(const RunOptions& opt, Loaded& l, const Walls& walls)
+      : opt_(opt),
+        par_(l.cd.parameters),
+        motion_(l.cd),
+        backend_(set_up_backend(opt, l.cd, walls.model, motion_)),
+        out_(opt.out_dir),
+        writer_(out_),
+        fluid0_(l.cd.count_of(ParticleType::Fluid)),
+        time_(l.pf.info.time),
+        step_(l.pf.info.step),
+        part_(l.restart ? l.pf.info.part : 0),
+        excluded_total_(l.pf.info.excluded),
+        snapshot_step_(l.restart ? step_ : ~uint64_t(0)) {
+    // First, as it may refuse a restart (other probes than the file's).
+    const std::string* from = l.restart ? &l.restart_dir : nullptr;
+    probes_ = probe_points(opt, l.pf.particles, l.cd.constants.dim);
+    if (!probes_.empty())
+      probe_log_ = std::make_unique<ProbeLog>(opt.out_dir, probes_, opt.probe_dry, from, l.pf.info.time);
+    else
+      ProbeLog::without_probes(opt.out_dir, from, l.pf.info.time);
+    out_.write_case(l.cd);
+    out_.open_logs(from, l.pf.info.step, l.pf.info.time);
+    if (!opt.quiet) print_start(opt, l, walls, backend_->name());
+    backend_->upload(l.pf.particles);
+    l.pf.particles = ParticleArrays{};
+    integrator_ = make_integrator(integrator_setup(l.cd, corrects_in_corrector(walls.model)), *backend_, motion_);
+    hooks_.flagged = [this](double at) { collect(at); };
+    if (probe_log_)
+      hooks_.at_start = [this](double at) {
+        if (step_ % uint64_t(opt_.probe_every) == 0) probe_log_->add(at, backend_->probe(probes_, opt_.probe_dry));
+      };
+    progress_.emplace(opt.quiet, time_, par_.time_max);  // the clock starts with the loop
+  }
+
+  double time() const { return time_; }
+  uint64_t step() const { return step_; }
+
+  // Bad input (NaN, out of the domain, density out of range) out; a fresh run's Part_0000.
+  void start(bool restart) {
+    collect(time_);
+    if (!restart) snapshot();
+  }
+
+  // One step of the integrator and its row of runlog.csv.
+  void advance() {
+    const StepResult r = integrator_->step(time_, step_, hooks_);
+    time_ += r.dt;
+    ++step_;
+    last_dt_ = r.dt;
+    dt_at_min_ += r.limiter == DtLimiter::DtMin;
+    LogRow row;
+    row.step = step_;
+    row.time = time_;
+    row.dt = r.dt;
+    row.dt_limiter = dt_limiter_name(r.limiter);
+    row.excluded = excluded_total_;
+    row.walltime = progress_->elapsed();
+    row.fluid = backend_->size();
+    row.red = r.reductions;
+    row.has_boundmode = backend_->boundmode_counts(row.boundmode);
+    if (row.has_boundmode) {
+      for (int k = 0; k < kBoundModeCount; ++k) bm_sum_[k] += row.boundmode[k];
+      ++bm_steps_;
+    }
+    out_.log_step(row);
+  }
+
+  // The next snapshot, Part_NNNN of the state at time(), written in the background.
+  void next_snapshot() {
+    ++part_;
+    snapshot();
+  }
+
+  void show_progress(bool force = false) { progress_->update(time_, step_, backend_->size(), force); }
+
+  // The last excluded particles out, the final state kept (TimeMax not on a TimeOut), every
+  // file complete.
+  void finish() {
+    collect(time_);
+    if (snapshot_step_ != step_) next_snapshot();
+    writer_.wait();
+    out_.flush();
+    if (probe_log_) probe_log_->flush();
+    show_progress(true);
+    progress_->finish();
+  }
+
+  RunSummary summary(uint64_t step0) const;
+
+ private:
+  // Flagged particles out of the backend, into excluded.csv; stops the run past PartOutMax.
+  void collect(double at) {
+    const size_t first = excluded_.size();
+    const uint64_t n = backend_->collect_excluded(excluded_);
+    if (n == 0) return;
+    for (size_t k = first; k < excluded_.size(); ++k)
+      if (excluded_[k].reason != kExclNone) ++excluded_total_;
+    out_.log_excluded(excluded_, first, at);
+    if (double(excluded_total_) > par_.part_out_max * double(fluid0_)) {
+      out_.flush();
+      fail("run stopped at t = ", at, " s (step ", step_, "): ", excluded_total_, " of ", fluid0_,
+           " fluid particles were excluded, more than PartOutMax = ", par_.part_out_max,
+           " of the fluid; see ", out_.dir(), "/excluded.csv for which, why and where");
+    }
+  }
+
+  void snapshot() {
+    snapshot_step_ = step_;
+    collect(time_);
+    SnapshotInfo info;
+    info.time = time_;
+    info.step = step_;
+    info.dt = last_dt_;
+    info.excluded = excluded_total_;
+    writer_.write(*backend_, part_, info);
+    uint64_t counts[kBoundModeCount];
+    if (backend_->boundmode_counts(counts)) out_.log_boundmode(part_, time_, counts);
+    out_.flush();
+    if (probe_log_) probe_log_->flush();
+  }
+
+  const RunOptions& opt_;
+  const Parameters& par_;
+  MotionDriver motion_;
+  // Before the writer: a write in flight may still read the backend and the output folder.
+  std::unique_ptr<Backend> backend_;
+  RunOutput out_;
+  SnapshotWriter writer_;
+  std::unique_ptr<Integrator> integrator_;
+  StepHooks hooks_;
+  std::vector<Vec3d> probes_;
+  std::unique_ptr<ProbeLog> probe_log_;
+  std::vector<ExcludedParticle> excluded_;
+  const uint64_t fluid0_;
+  double time_;
+  uint64_t step_;
+  int part_;
+  uint64_t excluded_total_;
+  uint64_t snapshot_step_;  // the step of the last snapshot
+  double last_dt_ = 0;
+  uint64_t bm_sum_[kBoundModeCount] = {}, bm_steps_ = 0;  // mDBC branch counts summed over the steps
+  uint64_t dt_at_min_ = 0;                                 // steps whose dt was raised to DtMin
+  std::optional<Progress> progress_;
+};
+
+RunSummary Run::summary(uint64_t step0) const {
+  RunSummary s;
+  s.steps = step_ - step0;
+  s.total_steps = step_;
+  s.sim_time = time_;
+  s.wall_time = progress_->elapsed();
+  s.particles = backend_->size();
+  s.particle_steps_per_s = s.wall_time > 0 ? double(s.steps) * double(s.particles) / s.wall_time : 0;
+  s.excluded = excluded_total_;
+  s.last_part = part_;
+  s.backend = backend_->name();
+  if (!opt_.quiet) {
+    const BackendTimings t = backend_->timings();
+    std::printf("solve: %llu steps in %.2f s wall (%.1f steps/s), %.3g particle-steps/s, %llu excluded, last "
+                "snapshot Part_%04d\n",
+                (unsigned long long)s.steps, s.wall_time, s.wall_time > 0 ? double(s.steps) / s.wall_time : 0.0,
+                s.particle_steps_per_s, (unsigned long long)excluded_total_, part_);
+    std::printf("solve: time in neighbours %.4f s, boundary correction %.4f s, interaction %.4f s, integration "
+                "%.4f s, transfers %.4f s",
+                t.neighbours, t.boundary_correction, t.interaction, t.integration, t.transfer);
+    if (par_.shifting != 0) std::printf(", shifting %.4f s", t.shifting);
+    std::printf("\n");
+    uint64_t last[kBoundModeCount];
+    if (bm_steps_ && backend_->boundmode_counts(last)) print_boundmode_summary(last, bm_sum_, bm_steps_);
+  }
+  if (dt_at_min_)
+    std::fprintf(stderr, "solve: warning: %llu steps had dt raised to DtMin = %g s (forces or speeds beyond the CFL "
+                 "limit; see dt_limiter in runlog.csv)\n", (unsigned long long)dt_at_min_, par_.dt_min);
+  return s;
 }
 
 }  // namespace
@@ -183,244 +443,26 @@ ExclusionLimits exclusion_limits(const CaseDescription& cd) {
 RunSummary run_simulation(const RunOptions& opt) {
   check_probe_options(opt);
   Loaded l = load(opt);
-  CaseDescription& cd = l.cd;
-  Parameters& par = cd.parameters;
-  if (opt.tmax) par.time_max = *opt.tmax;
-  if (opt.tout) par.time_out = *opt.tout;
-  const OutputSchedule schedule(par.time_out, opt.tout_window);
-  const BoundModel case_bmodel = bound_model(par);
-  const SlipMode case_slip = par.slip_mode;
-  apply_boundary_override(par, opt.boundary);
-  const BoundModel bmodel = bound_model(par);
-  if (bmodel != BoundModel::DBC && !cd.has_normals)
-    fail("mDBC needs boundary normals, and the case has none (run gencase with Boundary=2)");
-  check_shifting(par, cd.constants.dim);
-  if (par.tensile_control != 0 && par.tensile_control != 1)
-    fail("TensileControl = ", par.tensile_control, ": expected 0 (the pressure term sums p_i + p_j, as ",
-         "DualSPHysics) or 1 (the tensile instability control: p_j - p_i where p_i < 0)");
-  if (bmodel == BoundModel::MdbcNew && par.visco_bound_factor != 1.0)
-    std::fprintf(stderr, "warning: ViscoBoundFactor = %g; the new mDBC expects 1\n", par.visco_bound_factor);
+  CaseOrigin origin{l.case_file, {}};
+  const Walls walls = apply_overrides(opt, l.cd, origin);
+  validate(l, origin);
+  const OutputSchedule schedule(l.cd.parameters.time_out, opt.tout_window);
+  const double tmax = l.cd.parameters.time_max, eps = schedule.eps();
 
-  DeviceKind kind = DeviceKind::Cpu;
-  if (opt.device == "gpu") {
-    kind = DeviceKind::Gpu;
-  } else if (opt.device == "auto") {
-    kind = gpu_backend_available() ? DeviceKind::Gpu : DeviceKind::Cpu;
-    if (kind == DeviceKind::Cpu && !opt.quiet)
-      std::fprintf(stderr, "solve: no CUDA device found (or this build has no CUDA backend); running on the CPU\n");
-  } else if (opt.device != "cpu") {
-    fail("--device: expected cpu or gpu, got '", opt.device, "'");
-  }
-  std::unique_ptr<Backend> backend = make_backend(kind);
-
-  MotionDriver motion(cd);
-  BackendSetup setup;
-  setup.physics = make_physics_params(cd, bmodel);
-  setup.algorithm = par.step_algorithm;
-  setup.exclusion = exclusion_limits(cd);
-  setup.dt_all_particles = par.dt_all_particles != 0;
-  setup.motion_of_mk = motion.motion_of_mk();
-  setup.threads = opt.threads;
-  backend->setup(setup);
-  if (setup.physics.visco_treatment == ViscoTreatment::LaminarSPS && cd.constants.dim == 2 && !opt.quiet)
-    std::fprintf(stderr, "warning: SPS turbulence is 3D only; this 2D case runs laminar viscosity alone\n");
-
-  RunOutput out(opt.out_dir);
-  // First, as it may refuse a restart (other probes than the file's).
-  const std::vector<Vec3d> probes = probe_points(opt, l.pf.particles, cd.constants.dim);
-  std::unique_ptr<ProbeLog> probe_log;
-  if (!probes.empty())
-    probe_log = std::make_unique<ProbeLog>(opt.out_dir, probes, opt.probe_dry, l.restart ? &l.restart_dir : nullptr,
-                                           l.pf.info.time);
-  else
-    ProbeLog::without_probes(opt.out_dir, l.restart ? &l.restart_dir : nullptr, l.pf.info.time);
-  out.write_case(cd);
-  out.open_logs(l.restart ? &l.restart_dir : nullptr, l.pf.info.step, l.pf.info.time);
-
-  const uint64_t fluid0 = cd.count_of(ParticleType::Fluid);
-  double time = l.pf.info.time;
-  uint64_t step = l.pf.info.step;
-  uint64_t excluded_total = l.pf.info.excluded;
-  int part = l.restart ? l.pf.info.part : 0;
-  const double tmax = par.time_max;
-
-  if (!opt.quiet) {
-    const char* dims = cd.constants.dim == 2 ? "2D" : "3D";
-    std::printf("solve: case %s (%s), %zu particles (%llu fluid), %s, %s, %s kernel, backend %s\n", cd.name.c_str(),
-                dims, l.pf.particles.size(), (unsigned long long)fluid0, name_of(bmodel, par.slip_mode),
-                par.step_algorithm == StepAlgorithm::Symplectic ? "Symplectic" : "Verlet",
-                par.kernel == KernelType::Wendland ? "Wendland" : "cubic spline", backend->name().c_str());
-    print_walls(l.pf.particles, cd.has_normals, name_of(case_bmodel, case_slip), opt.boundary, bmodel);
-    if (par.shifting != 0)
-      std::printf("solve: particle shifting: Shifting = %d (%s), A = |ShiftCoef| = %g, ShiftTFS = %g%s, at most "
-                  "0.1 dp per step, ShiftCorrection = %d (%s)\n",
-                  par.shifting, shift_mode_name(par.shifting), std::fabs(par.shift_coef), par.shift_tfs,
-                  par.shift_tfs > 0 ? "" : " (no free-surface check)", par.shift_correction,
-                  par.shift_correction ? "density corrected for the shift" : "density not corrected");
-    if (par.tensile_control)
-      std::printf("solve: tensile instability control (TensileControl = 1): p_j - p_i where p_i < 0\n");
-    if (l.restart) std::printf("solve: restart from %s at t = %.6g s, step %llu\n", opt.restart.c_str(), time,
-                               (unsigned long long)step);
-  }
-
-  backend->upload(l.pf.particles);
-  l.pf.particles = ParticleArrays{};
-
-  std::vector<ExcludedParticle> excluded;
-  Progress progress(opt.quiet, time, tmax);
-  auto collect = [&](double at) {
-    const size_t first = excluded.size();
-    const uint64_t n = backend->collect_excluded(excluded);
-    if (n == 0) return;
-    for (size_t k = first; k < excluded.size(); ++k)
-      if (excluded[k].reason != kExclNone) ++excluded_total;
-    out.log_excluded(excluded, first, at);
-    if (double(excluded_total) > par.part_out_max * double(fluid0)) {
-      out.flush();
-      fail("run stopped at t = ", at, " s (step ", step, "): ", excluded_total, " of ", fluid0,
-           " fluid particles were excluded, more than PartOutMax = ", par.part_out_max,
-           " of the fluid; see ", out.dir(), "/excluded.csv for which, why and where");
+  Run run(opt, l, walls);
+  run.start(l.restart);
+  const uint64_t step0 = run.step();
+  double next_out = schedule.next_after(run.time());
+  while (run.time() < tmax - eps && (opt.max_steps == 0 || run.step() - step0 < opt.max_steps)) {
+    run.advance();
+    if (run.time() >= next_out - eps) {
+      run.next_snapshot();
+      next_out = schedule.next_after(run.time());
     }
-  };
-  SnapshotInfo info;
-  uint64_t snapshot_step = l.restart ? step : ~uint64_t(0);
-  // A snapshot's file is written by a background thread while the run goes on (at most one at
-  // a time); waiting for it rethrows the writer's error, e.g. a full disk.
-  std::future<void> writing;
-  auto wait_writing = [&]() {
-    if (writing.valid()) writing.get();
-  };
-  auto snapshot = [&]() {
-    snapshot_step = step;
-    collect(time);
-    info.time = time;
-    info.step = step;
-    info.excluded = excluded_total;
-    // The previous file must be written, and its download unpacked, before the backend
-    // downloads again; this one's copies are unpacked and written while the run goes on.
-    wait_writing();
-    Backend::PendingDownload finish = backend->begin_download();
-    writing = std::async(std::launch::async, [&out, part, info, finish = std::move(finish)]() mutable {
-      ParticleArrays p;
-      finish(p);
-      out.write_snapshot(part, info, std::move(p));
-    });
-    uint64_t counts[kBoundModeCount];
-    if (backend->boundmode_counts(counts)) out.log_boundmode(part, time, counts);
-    out.flush();
-    if (probe_log) probe_log->flush();
-  };
-
-  collect(time);  // bad input (NaN, out of the domain, density out of range)
-  if (!l.restart) snapshot();
-
-  const DtParams dtp = make_dt_params(cd);
-  const bool symplectic = par.step_algorithm == StepAlgorithm::Symplectic;
-  const bool mdbc_corrector = bmodel == BoundModel::MdbcNew;
-  const uint64_t step0 = step;
-  uint64_t bm_sum[kBoundModeCount] = {}, bm_steps = 0;  // mDBC branch counts summed over the steps
-  uint64_t dt_at_min = 0;  // steps whose dt was raised to DtMin
-  const double eps = schedule.eps();
-  double next_out = schedule.next_after(time);
-  while (time < tmax - eps && (opt.max_steps == 0 || step - step0 < opt.max_steps)) {
-    backend->build_neighbours();
-    // The state at `time`: what the snapshot written at the end of the previous step holds.
-    if (probe_log && step % uint64_t(opt.probe_every) == 0) probe_log->add(time, backend->probe(probes, opt.probe_dry));
-    {
-      const auto& ms = motion.steps(time, time);
-      backend->boundary_correction(Stage::Predictor, ms.data(), int(ms.size()));
-    }
-    const InteractionResult r = backend->interact();
-    if (r.flagged) collect(time);
-    const DtChoice dc = compute_dt(dtp, r.reductions);
-    const double dt = dc.dt;
-    dt_at_min += dc.limiter == DtLimiter::DtMin;
-    if (symplectic) {
-      const double th = time + 0.5 * dt;
-      {
-        const auto& ms = motion.steps(time, th);
-        backend->symplectic_predictor(dt, ms.data(), int(ms.size()));
-      }
-      backend->build_neighbours();
-      if (mdbc_corrector) {
-        const auto& ms = motion.steps(th, th);
-        backend->boundary_correction(Stage::Corrector, ms.data(), int(ms.size()));
-      }
-      const InteractionResult r2 = backend->interact();
-      if (r2.flagged) collect(th);
-      const auto& ms = motion.steps(th, time + dt);
-      backend->symplectic_corrector(dt, ms.data(), int(ms.size()));
-    } else {
-      const bool euler = par.verlet_steps <= 0 || (step + 1) % uint64_t(par.verlet_steps) == 0;
-      const auto& ms = motion.steps(time, time + dt);
-      backend->verlet_update(dt, euler, ms.data(), int(ms.size()));
-    }
-    time += dt;
-    ++step;
-    info.dt = dt;
-
-    LogRow row;
-    row.step = step;
-    row.time = time;
-    row.dt = dt;
-    row.dt_limiter = dt_limiter_name(dc.limiter);
-    row.excluded = excluded_total;
-    row.walltime = progress.elapsed();
-    row.fluid = backend->size();
-    row.red = r.reductions;
-    row.has_boundmode = backend->boundmode_counts(row.boundmode);
-    if (row.has_boundmode) {
-      for (int k = 0; k < kBoundModeCount; ++k) bm_sum[k] += row.boundmode[k];
-      ++bm_steps;
-    }
-    out.log_step(row);
-
-    if (time >= next_out - eps) {
-      ++part;
-      snapshot();
-      next_out = schedule.next_after(time);
-    }
-    progress.update(time, step, backend->size());
+    run.show_progress();
   }
-  collect(time);
-  if (snapshot_step != step) {  // TimeMax not on a TimeOut: keep the final state too
-    ++part;
-    snapshot();
-  }
-  wait_writing();
-  out.flush();
-  if (probe_log) probe_log->flush();
-  progress.update(time, step, backend->size(), true);
-  progress.finish();
-
-  RunSummary s;
-  s.steps = step - step0;
-  s.total_steps = step;
-  s.sim_time = time;
-  s.wall_time = progress.elapsed();
-  s.particles = backend->size();
-  s.particle_steps_per_s = s.wall_time > 0 ? double(s.steps) * double(s.particles) / s.wall_time : 0;
-  s.excluded = excluded_total;
-  s.last_part = part;
-  s.backend = backend->name();
-  if (!opt.quiet) {
-    const BackendTimings t = backend->timings();
-    std::printf("solve: %llu steps in %.2f s wall (%.1f steps/s), %.3g particle-steps/s, %llu excluded, last "
-                "snapshot Part_%04d\n",
-                (unsigned long long)s.steps, s.wall_time, s.wall_time > 0 ? double(s.steps) / s.wall_time : 0.0,
-                s.particle_steps_per_s, (unsigned long long)excluded_total, part);
-    std::printf("solve: time in neighbours %.4f s, boundary correction %.4f s, interaction %.4f s, integration "
-                "%.4f s, transfers %.4f s",
-                t.neighbours, t.boundary_correction, t.interaction, t.integration, t.transfer);
-    if (par.shifting != 0) std::printf(", shifting %.4f s", t.shifting);
-    std::printf("\n");
-    uint64_t last[kBoundModeCount];
-    if (bm_steps && backend->boundmode_counts(last)) print_boundmode_summary(last, bm_sum, bm_steps);
-  }
-  if (dt_at_min)
-    std::fprintf(stderr, "solve: warning: %llu steps had dt raised to DtMin = %g s (forces or speeds beyond the CFL "
-                 "limit; see dt_limiter in runlog.csv)\n", (unsigned long long)dt_at_min, par.dt_min);
-  return s;
+  run.finish();
+  return run.summary(step0);
 }
 
 }  // namespace sph

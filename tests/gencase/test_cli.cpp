@@ -134,9 +134,16 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"err_empty_fill.xml", 1, {"err_empty_fill.xml:28:", "fillbox", "drawn particle"}},
         ErrorCase{"err_seed_outside.xml", 1, {"err_seed_outside.xml:28:", "outside the domain"}},
         ErrorCase{"err_unknown_parameter.xml", 1, {"err_unknown_parameter.xml:41:", "StepAlgorith", "did you mean 'StepAlgorithm'"}},
-        ErrorCase{"err_shifting_out_of_range.xml", 1, {"err_shifting_out_of_range.xml:", "Shifting = 7 out of range 0..3"}},
+        // The shared case validation (common/case_checks.h): file:line of the key, the value, what is allowed.
+        ErrorCase{"err_shifting_out_of_range.xml", 1,
+                  {"err_shifting_out_of_range.xml:41: parameter Shifting = 7: expected 0 (none), 1 (ignore "
+                   "boundaries), 2 (ignore fixed boundaries) or 3 (full)"}},
         ErrorCase{"err_shift_correction_out_of_range.xml", 1,
-                  {"err_shift_correction_out_of_range.xml:", "ShiftCorrection = 2 out of range 0..1"}},
+                  {"err_shift_correction_out_of_range.xml:42: parameter ShiftCorrection = 2: expected 0",
+                   // every refused value has its line: these cases use Verlet, the default
+                   "err_shift_correction_out_of_range.xml:41: parameter Shifting = 3: expected 0 with StepAlgorithm = "
+                   "1 (Verlet)"}},
         ErrorCase{"err_tensile_control_out_of_range.xml", 1,
-                  {"err_tensile_control_out_of_range.xml:", "TensileControl = 3 out of range 0..1"}},
+                  {"err_tensile_control_out_of_range.xml:42: parameter TensileControl = 3: expected 0 (the pressure "
+                   "term sums p_i + p_j"}},
         ErrorCase{"err_bad_normals.xml", 2, {"no valid normal", "mkbound 0"}}));

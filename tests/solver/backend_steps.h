@@ -1,10 +1,11 @@
 #pragma once
-// Drives a Backend for a fixed number of steps exactly as solver/run/simulation.cpp does
-// (build, interact, dt, predictor, build, interact, corrector; Verlet: build, interact, update)
-// and compares two backends' particle fields particle by particle (matched by id).
+// Drives a Backend for a fixed number of steps with solve's integrators (solver/run/integrator.h:
+// the step sequence is written there once) and compares two backends' particle fields particle
+// by particle (matched by id).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "common/particle_file.h"
 #include "solver/backend.h"
 #include "solver/physics/timestep.h"
+#include "solver/run/integrator.h"
 #include "solver/run/motion_driver.h"
 
 namespace sph::test {
@@ -54,38 +56,17 @@ inline SteppedRun run_steps(Backend& b, const CaseDescription& cd, const Particl
   SteppedRun out;
   std::vector<ExcludedParticle>& ex = out.excluded;
   b.collect_excluded(ex);
-  const Parameters& par = cd.parameters;
-  const DtParams dtp = make_dt_params(cd);
   MotionDriver motion(cd);
+  // The new mDBC corrects the boundary before the corrector too; SlipMode 1 before the predictor only.
+  const bool correct_in_corrector = bound_model_of(cd.parameters) == BoundModel::MdbcNew;
+  const std::unique_ptr<Integrator> integrator = make_integrator(integrator_setup(cd, correct_in_corrector), b, motion);
+  StepHooks hooks;
+  hooks.flagged = [&](double) { b.collect_excluded(ex); };
   double time = 0;
-  const bool mdbc_corrector = bound_model_of(par) == BoundModel::MdbcNew;
   for (int step = 0; step < steps; ++step) {
-    b.build_neighbours();
-    {
-      const auto& m = motion.steps(time, time);
-      b.boundary_correction(Stage::Predictor, m.data(), int(m.size()));
-    }
-    const InteractionResult r = b.interact();
-    if (r.flagged) b.collect_excluded(ex);
-    const double dt = compute_dt(dtp, r.reductions).dt;
-    if (par.step_algorithm == StepAlgorithm::Symplectic) {
-      const auto& m1 = motion.steps(time, time + 0.5 * dt);
-      b.symplectic_predictor(dt, m1.data(), int(m1.size()));
-      b.build_neighbours();
-      if (mdbc_corrector) {
-        const auto& m = motion.steps(time + 0.5 * dt, time + 0.5 * dt);
-        b.boundary_correction(Stage::Corrector, m.data(), int(m.size()));
-      }
-      if (b.interact().flagged) b.collect_excluded(ex);
-      const auto& m2 = motion.steps(time + 0.5 * dt, time + dt);
-      b.symplectic_corrector(dt, m2.data(), int(m2.size()));
-    } else {
-      const bool euler = par.verlet_steps <= 0 || (step + 1) % par.verlet_steps == 0;
-      const auto& m = motion.steps(time, time + dt);
-      b.verlet_update(dt, euler, m.data(), int(m.size()));
-    }
-    time += dt;
-    out.dt.push_back(dt);
+    const StepResult r = integrator->step(time, uint64_t(step), hooks);
+    time += r.dt;
+    out.dt.push_back(r.dt);
     out.red.push_back(r.reductions);
     uint64_t counts[kBoundModeCount];
     if (b.boundmode_counts(counts)) out.boundmode_counts.emplace_back(counts, counts + kBoundModeCount);

@@ -1,0 +1,27 @@
+#include "solver/run/symplectic.h"
+
+#include "solver/run/first_stage.h"
+
+namespace sph {
+
+StepResult SymplecticIntegrator::step(double time, uint64_t /*step*/, const StepHooks& hooks) {
+  Backend& b = backend_;
+  const FirstStage f = first_stage(b, motion_, setup_.dt, time, hooks);
+  const double dt = f.dt.dt;
+  const double th = time + 0.5 * dt;
+  {
+    const auto& ms = motion_.steps(time, th);
+    b.symplectic_predictor(dt, ms.data(), int(ms.size()));
+  }
+  b.build_neighbours();
+  if (setup_.correct_in_corrector) {
+    const auto& ms = motion_.steps(th, th);
+    b.boundary_correction(Stage::Corrector, ms.data(), int(ms.size()));
+  }
+  if (b.interact().flagged && hooks.flagged) hooks.flagged(th);
+  const auto& ms = motion_.steps(th, time + dt);
+  b.symplectic_corrector(dt, ms.data(), int(ms.size()));
+  return step_result(f);
+}
+
+}  // namespace sph

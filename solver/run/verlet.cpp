@@ -1,0 +1,15 @@
+#include "solver/run/verlet.h"
+
+#include "solver/run/first_stage.h"
+
+namespace sph {
+
+StepResult VerletIntegrator::step(double time, uint64_t step, const StepHooks& hooks) {
+  const FirstStage f = first_stage(backend_, motion_, setup_.dt, time, hooks);
+  const double dt = f.dt.dt;
+  const auto& ms = motion_.steps(time, time + dt);
+  backend_.verlet_update(dt, euler_step(setup_.verlet_steps, step), ms.data(), int(ms.size()));
+  return step_result(f);
+}
+
+}  // namespace sph

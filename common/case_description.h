@@ -65,7 +65,7 @@ struct Parameters {
   int shift_correction = 0;     // not DualSPHysics's: 1 corrects the density for the shift
   int tensile_control = 0;      // not DualSPHysics's: 1 uses (p_j - p_i) where p_i < 0 (Sun et al. 2017)
   double coef_dt_min = 0.05;
-  double dt_ini = 0;            // resolved by gencase: h/c0 when 0 in the case
+  double dt_ini = 0;            // resolved by gencase: h/c0 when 0 in the case; not used by solve (a warning otherwise)
   double dt_min = 0;            // resolved by gencase: coef_dt_min*h/c0 when 0
   double dt_fixed = 0;          // 0: variable dt
   int dt_all_particles = 0;     // 1: boundary velocities enter the dt limit too

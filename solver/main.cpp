@@ -14,8 +14,8 @@ int main(int argc, char** argv) {
   sph::RunOptions opt;
   std::vector<std::string> positional;
   CLI::App app{
-      "solve: weakly compressible SPH time loop (DBC, mDBC or new mDBC walls as the case's Boundary and SlipMode\n"
-      "ask, or --boundary; Symplectic or Verlet; CPU or CUDA backend).\n"
+      "solve: weakly compressible SPH time loop (walls: DBC, mDBC or the new mDBC, as the case's Boundary and\n"
+      "SlipMode ask, or --boundary; Symplectic or Verlet; CPU or CUDA backend).\n"
       "  solve CASEDIR/CASE OUTDIR [options]       run the case CASEDIR/CASE.xml made by gencase\n"
       "  solve --restart OUTDIR/Part_NNNN [CASEDIR/CASE] OUTDIR2   continue a run from a snapshot\n"
       "Writes OUTDIR/case.xml, Part_NNNN.bin every TimeOut (and every DT of --tout-window), runlog.csv,\n"

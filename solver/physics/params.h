@@ -113,12 +113,12 @@ inline PhysicsParams make_physics_params(const CaseDescription& cd, BoundModel b
   const bool inc_x = p.periodic_x_inc.y != 0 || p.periodic_x_inc.z != 0;
   const bool inc_y = p.periodic_y_inc.x != 0 || p.periodic_y_inc.z != 0;
   if (inc_x || inc_y) pp.periodic_incs = {inc_x ? 0 : 1, inc_x ? p.periodic_x_inc : p.periodic_y_inc};
-  pp.shifting.mode = ShiftMode(p.shifting);  // 0..3, checked by solve (run/simulation.cpp)
+  pp.shifting.mode = ShiftMode(p.shifting);  // 0..3, checked by common/case_checks.cpp
   pp.shifting.coef = float(std::fabs(p.shift_coef));
   pp.shifting.tfs = float(p.shift_tfs);
   pp.shifting.max_dist = float(0.1 * c.dp);
-  pp.shifting.correct_density = p.shift_correction == 1;  // 0 or 1, checked by solve
-  pp.tensile_control = p.tensile_control == 1;  // 0 or 1, checked by solve
+  pp.shifting.correct_density = p.shift_correction == 1;  // 0 or 1, checked by case_checks
+  pp.tensile_control = p.tensile_control == 1;  // 0 or 1, checked by case_checks
   return pp;
 }
 

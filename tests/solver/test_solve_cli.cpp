@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -234,6 +235,111 @@ TEST(SolveCli, ProbeOptions) {
   refused("--probe 0,0,0 --probe-dry wet", "--probe-dry");
   EXPECT_EQ(run(casep + " " + dir + "/bad --device cpu --probe 1,2", err), 2);
   EXPECT_FALSE(fs::exists(dir + "/bad"));
+}
+
+// Every case solve reads goes through the validation gencase runs (common/case_checks.h): a
+// hand-edited CASE.xml with a refused value exits 1 before any output, with one
+// "solve: error:" line per refused value naming the file, the key, the value and what is
+// allowed; a value an option overrides names the option. The examples' cases pass
+// (tests/gencase/test_case_checks.cpp).
+TEST(SolveCli, CaseValuesAreValidated) {
+  const std::string dir = scratch_dir("cli_validation");
+  const std::string casep = write_case(tiny(), dir + "/case", "tiny"), xml = casep + ".xml";
+  const std::string original = slurp(xml), err = dir + "/err.txt";
+  int n = 0;
+  // CASE.xml with `pattern` replaced by `by` (std::regex), as a hand edit would.
+  auto edited = [&](const std::vector<std::pair<std::string, std::string>>& edits) {
+    std::string text = original;
+    for (const auto& [pattern, by] : edits) {
+      const std::string before = text;
+      text = std::regex_replace(text, std::regex(pattern), by);
+      EXPECT_NE(text, before) << pattern << " is not in the case";
+    }
+    const std::string d = dir + "/edit" + std::to_string(++n);
+    fs::create_directories(d);
+    fs::copy_file(casep + ".bin", d + "/tiny.bin");
+    std::ofstream(d + "/tiny.xml") << text;
+    return d + "/tiny";
+  };
+  auto param = [](const std::string& key, const std::string& value) {
+    return std::pair<std::string, std::string>("key=\"" + key + "\" value=\"[^\"]*\"",
+                                               "key=\"" + key + "\" value=\"" + value + "\"");
+  };
+  auto constant = [](const std::string& key, const std::string& value) {
+    return std::pair<std::string, std::string>(" " + key + "=\"[^\"]*\"", " " + key + "=\"" + value + "\"");
+  };
+  // solve exits 1 with exactly these error lines, and writes nothing.
+  auto refused = [&](const std::string& c, const std::string& opts, const std::vector<std::string>& lines) {
+    const std::string out = dir + "/out" + std::to_string(++n);
+    EXPECT_EQ(run(c + " " + out + " --device cpu --quiet " + opts, err), 1) << c << " " << opts;
+    std::string expected;
+    for (const auto& l : lines) expected += "solve: error: " + l + "\n";
+    EXPECT_EQ(slurp(err), expected);
+    EXPECT_FALSE(fs::exists(out)) << "output written for a refused case";
+  };
+  std::string c = edited({constant("dp", "-0.01")});
+  refused(c, "", {c + ".xml: constants dp = -0.01: expected a number > 0 (the particle spacing, m)"});
+  c = edited({constant("h", "-0.03")});
+  refused(c, "", {c + ".xml: constants h = -0.03: expected a number > 0 (the smoothing length, m: coefh sqrt(dim) "
+                      "dp, or hdp dp)"});
+  c = edited({constant("dp", "-0.01"), constant("cflnumber", "0"), param("Kernel", "3"), param("DtMin", "0"),
+              param("RhopOutMin", "1200")});
+  refused(c, "", {c + ".xml: constants dp = -0.01: expected a number > 0 (the particle spacing, m)",
+                  c + ".xml: constants cflnumber = 0: expected a number in (0, 1] (the Courant number of the time "
+                      "step; DualSPHysics's default 0.2)",
+                  c + ".xml: parameter Kernel = 3: expected 1 (cubic spline) or 2 (Wendland)",
+                  c + ".xml: parameter DtMin = 0: expected a number > 0 (the smallest time step, s; gencase resolves "
+                      "0 to CoefDtMin h / c0)",
+                  c + ".xml: parameter RhopOutMin = 1200: expected a density below rho0 = 1000 kg/m^3 (fluid whose "
+                      "density leaves RhopOutMin..RhopOutMax is excluded)"});
+  c = edited({{"<posmin x=\"([^\"]*)\" y=\"([^\"]*)\" z=\"[^\"]*\"", "<posmin x=\"$1\" y=\"$2\" z=\"0\""}});
+  refused(c, "", {c + ".xml: simulationdomain posmin.z = 0: expected at most the particles' smallest z = -0.05: "
+                      "63 of 203 particles lie outside the domain, e.g. id 0 at (-0.05, 0, -0.05)"});
+  c = edited({param("Boundary", "2")});
+  refused(c, "", {c + ".xml: parameter Boundary = 2: expected 1 (DBC), or boundary normals in the particles (mDBC "
+                      "needs them; the case has none: run gencase with Boundary = 2)"});
+  // Options that override the case are checked as the case's values, under their own name.
+  refused(casep, "--boundary mdbc", {"--boundary mdbc: parameter Boundary = 2: expected 1 (DBC), or boundary normals "
+                                     "in the particles (mDBC needs them; the case has none: run gencase with "
+                                     "Boundary = 2)"});
+  refused(casep, "--tout 0", {"--tout: parameter TimeOut = 0: expected a number > 0 (the interval between "
+                              "snapshots, s)"});
+  refused(casep, "--tmax -1", {"--tmax: parameter TimeMax = -1: expected a number >= 0 (the simulated time to "
+                               "reach, s)"});
+  c = edited({param("TimeOut", "0")});
+  EXPECT_EQ(run(c + " " + dir + "/out_tout --device cpu --quiet --tmax 0.01 --tout 0.01 --threads 1", err), 0)
+      << slurp(err);
+
+  // DtIni has no counterpart in this solver: a value other than the h/c0 gencase writes warns.
+  c = edited({param("DtIni", "0.5")});
+  EXPECT_EQ(run(c + " " + dir + "/out_dtini --device cpu --quiet --tmax 0.01 --threads 1", err), 0) << slurp(err);
+  EXPECT_NE(slurp(err).find("solve: warning: " + c + ".xml: parameter DtIni = 0.5: not used: the first step's dt "
+                            "comes from the same rule as every step's"),
+            std::string::npos)
+      << slurp(err);
+
+  // A restart reads OUTDIR/case.xml: checked as well.
+  const std::string out = dir + "/run";
+  ASSERT_EQ(run(casep + " " + out + " --device cpu --quiet --tmax 0.02 --tout 0.01 --threads 1", err), 0) << slurp(err);
+  const std::string run_case = slurp(out + "/case.xml");
+  std::ofstream(out + "/case.xml") << std::regex_replace(run_case, std::regex(" h=\"[^\"]*\""), " h=\"-1\"");
+  EXPECT_EQ(run("--restart " + out + "/Part_0001 " + dir + "/run2 --device cpu --quiet", err), 1);
+  EXPECT_EQ(slurp(err), "solve: error: " + out + "/case.xml: constants h = -1: expected a number > 0 (the smoothing "
+                        "length, m: coefh sqrt(dim) dp, or hdp dp)\n");
+  EXPECT_FALSE(fs::exists(dir + "/run2"));
+}
+
+// solve --help names every wall model, and probes.csv's numbering as the file has it.
+TEST(SolveCli, HelpSaysWhatRunsAndWhatIsWritten) {
+  const std::string dir = scratch_dir("cli_help");
+  const std::string out = dir + "/help.txt";
+  const int rc = std::system((std::string(SPH_SOLVE_EXE) + " --help > " + out + " 2>&1").c_str());
+  EXPECT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, 0);
+  const std::string help = slurp(out);
+  EXPECT_EQ(help.find("(DBC walls"), std::string::npos) << help;  // it runs every wall model
+  EXPECT_NE(help.find("walls: DBC, mDBC or the new mDBC, as the case's Boundary and"), std::string::npos) << help;
+  EXPECT_NE(help.find("header time,P0,P1,...: P0 is the first --probe"), std::string::npos) << help;
+  EXPECT_NE(help.find("'# Pk at x=... y=... z=... m'"), std::string::npos) << help;
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 // memory for cpu/, device memory for cuda/) and exposes a few passes; the time loop does not
 // know which backend runs. All per-particle physics comes from solver/physics/.
 //
-// One Symplectic step, as solver/run/ calls it (Verlet: the first half only, with
-// verlet_update instead of symplectic_predictor):
+// One Symplectic step, as solver/run/ calls it (solver/run/integrator.h, symplectic.cpp,
+// verlet.cpp; Verlet: the first half only, with verlet_update instead of symplectic_predictor):
 //
 //   build_neighbours()                 cell list (cells of 2h, or of h on the GPU in 3D), particles sorted by cell;
 //                                      particles flagged for exclusion go to the end
@@ -64,8 +64,8 @@ struct BackendSetup {
   int threads = 0;  // cpu: OpenMP threads (0: default)
 };
 
-// What every backend refuses in setup() (solve checks the case first, with the XML key's name;
-// this guards direct users of a backend).
+// What every backend refuses in setup() (gencase and solve check the case first,
+// common/case_checks.h, with the XML key's name; this guards direct users of a backend).
 inline void check_backend_setup(const BackendSetup& s) {
   if (s.physics.shifting.mode != ShiftMode::None && s.algorithm != StepAlgorithm::Symplectic)
     fail("particle shifting is applied in the Symplectic corrector: it needs StepAlgorithm = 2 (Symplectic)");

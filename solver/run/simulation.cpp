@@ -112,8 +112,8 @@ Loaded load(const RunOptions& opt) {
     const std::string snap = with_suffix(opt.restart, ".bin");
     if (!fs::exists(snap)) fail("--restart: ", snap, " does not exist");
     l.restart = true;
-    l.restart_dir = fs::path(snap).parent_path().string();
-    if (l.restart_dir.empty()) l.restart_dir = ".";
+    const fs::path dir = fs::path(snap).parent_path();
+    l.restart_dir = (dir.empty() ? fs::path(".") : dir).string();
     l.case_file = (fs::path(l.restart_dir) / "case.xml").string();
     l.cd = read_case_xml(l.case_file);
     l.pf = read_particle_file(snap);

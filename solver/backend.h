@@ -8,13 +8,13 @@
 //
 //   build_neighbours()                 cell list (cells of 2h, or of h on the GPU in 3D), particles sorted by cell;
 //                                      particles flagged for exclusion go to the end
-//   boundary_correction(Predictor,..)  mDBC hook (no-op for DBC)
+//   boundary_correction(Predictor,..)  mDBC hook (physics/walls.h, wall_corrects: no-op for DBC)
 //   r = interact()                     pair sums; returns the dt reductions and the number of
 //                                      flagged particles: the ONE device->host sync per stage
 //   [r.flagged > 0: collect_excluded()]  rare: download and drop flagged particles
 //   symplectic_predictor(dt, motion)   saves (x, v, rho)^n, moves boundaries to t + dt/2,
 //                                      predicts the fluid, flags exclusions (no sync)
-//   build_neighbours(); boundary_correction(Corrector,..)  (new mDBC only); interact()
+//   build_neighbours(); boundary_correction(Corrector,..)  (new mDBC only, wall_corrects); interact()
 //   symplectic_corrector(dt, motion)   [Shifting != 0: the shifting pass, physics/shifting.h,
 //                                      adds each fluid particle's shift to x^n]
 //                                      boundaries to t + dt; fluid to n+1; flags exclusions
@@ -48,10 +48,9 @@
 #include "solver/physics/motion.h"
 #include "solver/physics/params.h"
 #include "solver/physics/timestep.h"
+#include "solver/physics/walls.h"
 
 namespace sph {
-
-enum class Stage { Predictor, Corrector };
 
 // Fixed set-up of a run, given once before upload().
 struct BackendSetup {

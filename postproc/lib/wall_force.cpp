@@ -6,23 +6,24 @@
 #include "solver/physics/mdbc.h"
 #include "solver/physics/pair_terms.h"
 #include "solver/physics/variants.h"
+#include "solver/physics/walls.h"
 
 namespace sph {
 
 namespace {
 
 // The new mDBC's tangential wall velocity t_b (what the solver's viscous term uses for wall
-// particle b, solver/physics/mdbc.h): the ghost node's sums over the snapshot's fluid.
+// particle b, solver/physics/walls.h): the ghost node's sums over the snapshot's fluid.
 template <int D, KernelType K>
 Vec3f new_mdbc_tangential(const SnapshotField& field, const PhysicsParams& pp, size_t b) {
   const ParticleArrays& p = field.particles();
   const Vec3f nb = p.normal[b];
-  const Vec3d xg = p.pos[b] + Vec3d(nb) * 2.0;  // (not wrapped: the snapshot's grid has no period)
+  const Vec3d xg = mdbc_ghost_node(p.pos[b], nb);  // (not wrapped: the snapshot's grid has no period)
   MdbcGhostSums<D, double> sums(pp.rho0);
   field.fluid_grid().for_each_within(xg, field.support(), [&](uint32_t j, double) {
     sums.template add_neighbour<K, float>(pp.kc, Vec3f(xg - p.pos[j]), pp.mass_fluid, p.rho[j], p.vel[j]);
   });
-  return mdbc_new(sums, nb, p.vel[b], Vec3f{}, mdbc_new_params(pp)).tangential;
+  return mdbc_correct(pp.bound, sums, nb, p.vel[b], Vec3f{}, mdbc_new_params(pp)).tangential;
 }
 
 Vec3f tangential_velocity(const SnapshotField& field, const PhysicsParams& pp, size_t b) {
@@ -44,15 +45,15 @@ Vec3f tangential_velocity(const SnapshotField& field, const PhysicsParams& pp, s
 WallLoad wall_load(const SnapshotField& field, const CaseDescription& cd, const std::vector<uint32_t>& wall, const Vec3d& centre) {
   const ParticleArrays& p = field.particles();
   const auto& press = field.pressure();
-  const PhysicsParams pp = make_physics_params(cd, BoundModel::DBC);
+  // The case's wall model (the snapshot's case.xml has solve's --boundary in it).
+  const PhysicsParams pp = make_physics_params(cd, wall_bound(wall_model_of(cd.parameters)));
   PhysicsParams pp_pressure = pp;
   pp_pressure.visco = 0;
   const bool cubic = pp.kernel == KernelType::CubicSpline;
   const bool have_modes = p.boundmode.size() == p.size();
-  // The new mDBC (SlipMode 2/3): the viscous term takes the wall's tangential ghost velocity,
-  // as in the solver; particles without a normal (or left as DBC) keep their own velocity.
-  const bool new_mdbc = cd.parameters.boundary == BoundaryMethod::MDBC && pp.slip != SlipMode::VelZero &&
-                        p.normal.size() == p.size();
+  // The new mDBC: the viscous term takes the wall's tangential ghost velocity, as in the
+  // solver; particles without a normal (or left as DBC) keep their own velocity.
+  const bool tangential = wall_has_tangential(pp.bound) && p.normal.size() == p.size();
   const double mj = cd.constants.mass_fluid;
 
   WallLoad total;
@@ -62,7 +63,9 @@ WallLoad wall_load(const SnapshotField& field, const CaseDescription& cd, const 
 #pragma omp for schedule(static)
     for (long long s = 0; s < (long long)wall.size(); ++s) {
       const uint32_t b = wall[size_t(s)];
-      if (have_modes && boundmode_is_off(p.boundmode[b])) continue;  // takes no part (mass 0)
+      // A switched-off particle has mass 0: it takes no part.
+      const float mass_b = have_modes ? wall_mass(p.boundmode[b], pp.mass_bound) : pp.mass_bound;
+      if (mass_b == 0.f) continue;
       const Vec3d xb = p.pos[b];
       NeighbourData nb;
       nb.vel = p.vel[b];
@@ -70,11 +73,10 @@ WallLoad wall_load(const SnapshotField& field, const CaseDescription& cd, const 
       nb.rho = p.rho[b];
       nb.press = float(press[b]);
       nb.tensile = cubic ? tensile_coef(nb.press, nb.rho) : 0.f;
-      nb.mass = pp.mass_bound;
+      nb.mass = mass_b;
       nb.fluid = false;
       NeighbourData nb_visc = nb;
-      const Vec3f n = new_mdbc ? p.normal[b] : Vec3f{};
-      if (new_mdbc && !(n.x == 0.f && n.y == 0.f && n.z == 0.f) && (!have_modes || p.boundmode[b] != kBoundModeDbc))
+      if (tangential && wall_has_normal(p.normal[b]) && (!have_modes || p.boundmode[b] != kBoundModeDbc))
         nb_visc.vel_visc = tangential_velocity(field, pp, b);
       nb_visc.press = 0;
       nb_visc.tensile = 0;

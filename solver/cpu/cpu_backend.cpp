@@ -8,6 +8,7 @@
 #include "solver/cpu/cpu_mdbc.h"
 #include "solver/cpu/cpu_shifting.h"
 #include "solver/physics/boundmode.h"
+#include "solver/physics/walls.h"
 
 namespace sph {
 
@@ -61,13 +62,15 @@ void CpuBackend::upload(const ParticleArrays& p) {
   press_.assign(n, 0.f);
   tensile_.assign(setup_.physics.kernel == KernelType::CubicSpline ? n : 0, 0.f);
   tau_.assign(setup_.physics.sps ? n : 0, Sym3f{});
+  const BoundModel bound = setup_.physics.bound;
+  require_wall_normals(bound, p.normal.size() == n);
   normal_ = p.normal.size() == n ? p.normal : std::vector<Vec3f>{};
-  if (setup_.physics.bound != BoundModel::DBC) {
+  if (wall_has_boundmode(bound)) {
     boundmode_ = p.boundmode.size() == n ? p.boundmode : std::vector<uint8_t>(n, kBoundModeDbc);
   } else {
     boundmode_.clear();
   }
-  if (setup_.physics.bound == BoundModel::MdbcNew) vel_visc_ = vel_;
+  if (wall_has_tangential(bound)) vel_visc_ = vel_;
   else vel_visc_.clear();
   for (size_t i = 0; i < n; ++i)
     if (type_[i] == uint8_t(ParticleType::Fluid)) flag_fluid(i);
@@ -151,10 +154,9 @@ void CpuBackend::build_neighbours() {
 }
 
 void CpuBackend::boundary_correction(Stage stage, const MotionStep* motions, int motion_count) {
-  if (setup_.physics.bound == BoundModel::DBC) return;  // DBC: nothing to do
+  if (!wall_corrects(setup_.physics.bound, stage)) return;  // DBC never; SlipMode 1 before the predictor only
   Stopwatch sw(timings_.boundary_correction);
-  uint64_t counts[kBoundModeCount];
-  cpu_mdbc_pass(*this, stage, motions, motion_count, counts);  // cpu/cpu_mdbc.cpp
+  cpu_mdbc_pass(*this, stage, motions, motion_count);  // cpu/cpu_mdbc.cpp
 }
 
 bool CpuBackend::boundmode_counts(uint64_t (&counts)[kBoundModeCount]) const {
@@ -172,9 +174,7 @@ int CpuBackend::motion_slot(size_t i) const {
 }
 
 bool CpuBackend::bound_density_integrated(size_t i) const {
-  // The new mDBC keeps its corrected density on active particles; DBC and SlipMode 1 integrate.
-  if (setup_.physics.bound != BoundModel::MdbcNew) return true;
-  return boundmode_[i] == kBoundModeDbc;
+  return wall_integrates_density(setup_.physics.bound, boundmode_.data(), i);
 }
 
 void CpuBackend::flag_fluid(size_t i) {

@@ -30,11 +30,49 @@ class CpuBackend final : public Backend {
   BackendTimings timings() const override { return timings_; }
   bool boundmode_counts(uint64_t (&counts)[kBoundModeCount]) const override;
 
-  // For tests and the mDBC pass: the cell list of the last build_neighbours().
+  // For tests: the cell list of the last build_neighbours() and the particle arrays
+  // (cell-sorted after build_neighbours(); active particles first). The time loop uses only the
+  // Backend interface.
   const CellList& cells() const { return cells_; }
+  const std::vector<uint8_t>& types() const { return type_; }
+  const std::vector<Vec3d>& positions() const { return pos_; }
+  const std::vector<Vec3f>& velocities() const { return vel_; }
+  const std::vector<float>& densities() const { return rho_; }
+  const std::vector<Vec3d>& positions_pre() const { return pos_pre_; }  // Symplectic: x^n
+  const std::vector<float>& densities_pre() const { return rho_pre_; }  // Symplectic: rho^n; Verlet: rho^{n-1}
+  const std::vector<Vec3f>& accelerations() const { return ace_; }      // dv/dt without gravity (fluid)
+  const std::vector<float>& density_rates() const { return drho_; }     // drho/dt
+  // mDBC (physics/walls.h; empty where the model keeps none): normal n_b, BoundMode byte,
+  // tangential velocity t_b of the viscous term (new mDBC).
+  const std::vector<Vec3f>& normals() const { return normal_; }
+  const std::vector<uint8_t>& boundmodes() const { return boundmode_; }
+  const std::vector<Vec3f>& tangential_velocities() const { return vel_visc_; }
 
-  // The particle arrays (cell-sorted after build_neighbours()). Public for the mDBC pass and
-  // the tests; the time loop uses only the Backend interface.
+ private:
+  template <class O>
+  InteractionResult interact_impl();
+  template <class O>
+  void sps_pass();
+  // The mDBC pass (cpu/cpu_mdbc.h) and the shifting pass (cpu/cpu_shifting.h), for one
+  // dimension and kernel.
+  friend void cpu_mdbc_pass(CpuBackend& b, Stage stage, const MotionStep* motions, int motion_count);
+  friend void cpu_shifting_pass(CpuBackend& b, double dt);
+  template <int D, KernelType K>
+  void mdbc_pass(const MotionStep* motions, int motion_count);
+  template <KernelType K>
+  void shifting_pass(double dt);
+  void permute(const std::vector<uint32_t>& order);
+  void move_boundaries(const MotionStep* motions, int motion_count);
+  int motion_slot(size_t i) const;
+  bool bound_density_integrated(size_t i) const;
+  void flag_fluid(size_t i);
+  // A fluid particle's new state: position from + u.dx (wrapped), u's velocity and density, then its flags.
+  void apply_fluid_update(size_t i, const Vec3d& from, const ParticleUpdate& u);
+  // fn(i, is_fluid) for every particle not flagged for exclusion, in parallel (the integrators' loop).
+  template <class Fn>
+  void for_each_kept_particle(Fn&& fn);
+
+  // The particle arrays.
   std::vector<uint32_t> id_;
   std::vector<uint16_t> mk_;
   std::vector<uint8_t> type_;
@@ -49,34 +87,15 @@ class CpuBackend final : public Backend {
   std::vector<float> drho_;
   std::vector<float> press_, tensile_;
   std::vector<Sym3f> tau_;       // SPS (3D laminar+SPS)
-  // mDBC hook arrays (empty for DBC): normal n_b, boundmode byte, tangential velocity t_b used
-  // in the viscous term of fluid-boundary pairs (new mDBC).
-  std::vector<Vec3f> normal_;
-  std::vector<uint8_t> boundmode_;
-  std::vector<Vec3f> vel_visc_;
+  std::vector<Vec3f> normal_;    // mDBC: n_b (empty for DBC)
+  std::vector<uint8_t> boundmode_;  // mDBC: BoundMode codes (empty for DBC)
+  std::vector<Vec3f> vel_visc_;  // new mDBC: t_b (empty otherwise)
 
   BackendSetup setup_;
   CellGrid grid_;
-  std::vector<uint8_t> cell_near_fluid_;  // per cell: 1 where its stencil holds fluid (this sort)
-
- private:
-  template <class O>
-  InteractionResult interact_impl();
-  template <class O>
-  void sps_pass();
-  void permute(const std::vector<uint32_t>& order);
-  void move_boundaries(const MotionStep* motions, int motion_count);
-  int motion_slot(size_t i) const;
-  bool bound_density_integrated(size_t i) const;
-  void flag_fluid(size_t i);
-  // A fluid particle's new state: position from + u.dx (wrapped), u's velocity and density, then its flags.
-  void apply_fluid_update(size_t i, const Vec3d& from, const ParticleUpdate& u);
-  // fn(i, is_fluid) for every particle not flagged for exclusion, in parallel (the integrators' loop).
-  template <class Fn>
-  void for_each_kept_particle(Fn&& fn);
-
   CellList cells_;
   std::vector<uint8_t> cell_fluid_;
+  std::vector<uint8_t> cell_near_fluid_;  // per cell: 1 where its stencil holds fluid (this sort)
   struct Scratch {  // reused by permute()
     std::vector<Vec3d> d;
     std::vector<Vec3f> f3;

@@ -6,40 +6,56 @@
 #include <cmath>
 
 #include "solver/cpu/cpu_backend.h"
-#include "solver/physics/boundmode.h"
+#include "solver/physics/walls.h"
 
 namespace sph {
 
 namespace {
 
+// What fluid_pair/bound_pair need about neighbour j, from the backend's arrays (vel_visc: the
+// new mDBC's t_b, null where the model keeps none; boundmode null for DBC).
+template <class O>
 struct NeighbourSource {
   const PhysicsParams& p;
-  const CpuBackend& b;
-  bool cubic, sps, has_boundmode, mdbc_visc;
+  const uint8_t* type;
+  const Vec3f* vel;
+  const Vec3f* vel_visc;
+  const float* rho;
+  const float* press;
+  const float* tensile;
+  const Sym3f* tau;
+  const uint8_t* boundmode;
+  bool cubic, sps;
 
   NeighbourData operator()(uint32_t j) const {
     NeighbourData d;
-    d.fluid = b.type_[j] == uint8_t(ParticleType::Fluid);
-    d.vel = b.vel_[j];
-    d.vel_visc = (mdbc_visc && !d.fluid) ? b.vel_visc_[j] : d.vel;
-    d.rho = b.rho_[j];
-    d.press = b.press_[j];
-    if (cubic) d.tensile = b.tensile_[j];
+    d.fluid = type[j] == uint8_t(ParticleType::Fluid);
+    d.vel = vel[j];
+    d.vel_visc = (vel_visc && !d.fluid) ? vel_visc[j] : d.vel;
+    d.rho = rho[j];
+    d.press = press[j];
+    if (cubic) d.tensile = tensile[j];
     if (d.fluid) d.mass = p.mass_fluid;
-    else d.mass = (has_boundmode && boundmode_is_off(b.boundmode_[j])) ? 0.f : p.mass_bound;
-    if (sps && d.fluid) d.tau = b.tau_[j];
+    else d.mass = wall_neighbour_mass(O::bound(p), boundmode, j, p.mass_bound);
+    if (sps && d.fluid) d.tau = tau[j];
     return d;
   }
 };
+
+template <class T>
+const T* data_or_null(const std::vector<T>& v) {
+  return v.empty() ? nullptr : v.data();
+}
 
 }  // namespace
 
 template <class O>
 void CpuBackend::sps_pass() {
   const PhysicsParams& p = setup_.physics;
-  const NeighbourSource src{p, *this, false, false, !boundmode_.empty(), false};
+  const NeighbourSource<O> src{p,       type_.data(), vel_.data(), nullptr, rho_.data(), press_.data(),
+                               nullptr, nullptr, data_or_null(boundmode_), false, false};
   const size_t n = cells_.active_count();
-  const double support2 = 4.0 * double(p.h) * double(p.h);
+  const double support2 = walk_support2<double>(p);
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = 0; i < n; ++i) {
     if (type_[i] != uint8_t(ParticleType::Fluid)) {
@@ -68,9 +84,10 @@ InteractionResult CpuBackend::interact_impl() {
   }
   if (p.sps) sps_pass<O>();
 
-  const NeighbourSource src{p, *this, cubic, p.sps, !boundmode_.empty(),
-                            O::bound(p) == BoundModel::MdbcNew && !vel_visc_.empty()};
-  const double support2 = 4.0 * double(p.h) * double(p.h);
+  const Vec3f* vel_visc = wall_has_tangential(O::bound(p)) ? data_or_null(vel_visc_) : nullptr;
+  const NeighbourSource<O> src{p,        type_.data(), vel_.data(), vel_visc, rho_.data(), press_.data(),
+                               data_or_null(tensile_), data_or_null(tau_), data_or_null(boundmode_), cubic, p.sps};
+  const double support2 = walk_support2<double>(p);
   const bool all_vel = setup_.dt_all_particles;
   double max_ace2 = 0, max_vel2 = 0, max_visc = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : max_ace2, max_vel2, max_visc)
@@ -95,7 +112,7 @@ InteractionResult CpuBackend::interact_impl() {
     } else {
       ace_[i] = Vec3f{};
       if (all_vel) max_vel2 = fmax(max_vel2, double(norm2(vel_[i])));
-      if (!bound_density_integrated(i) || !cell_near_fluid_[grid_.cell_of(pos_[i])]) {
+      if (!wall_integrates_density(O::bound(p), boundmode_.data(), i) || !cell_near_fluid_[grid_.cell_of(pos_[i])]) {
         drho_[i] = 0;
         continue;
       }

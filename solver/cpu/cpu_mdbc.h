@@ -9,10 +9,9 @@ namespace sph {
 
 class CpuBackend;
 
-// Writes rho_, boundmode_ (1 + MdbcBranch; kBoundModeDbc for particles without a normal) and,
-// for the new mDBC, vel_visc_ (tangential mirrored velocity) of b's boundary particles.
-// `counts` receives how many boundary particles took each BoundMode code.
-void cpu_mdbc_pass(CpuBackend& b, Stage stage, const MotionStep* motions, int motion_count,
-                   uint64_t (&counts)[kBoundModeCount]);
+// Where the model corrects at `stage` (physics/walls.h, wall_corrects): writes the density, the
+// BoundMode code (mdbc_boundmode of the branch; kBoundModeDbc for particles without a normal)
+// and, for the new mDBC, the tangential velocity t_b of b's active boundary particles.
+void cpu_mdbc_pass(CpuBackend& b, Stage stage, const MotionStep* motions, int motion_count);
 
 }  // namespace sph

@@ -8,7 +8,7 @@ namespace sph {
 
 std::vector<ProbeSample> CpuBackend::probe(const std::vector<Vec3d>& points, double dry_threshold) {
   const PhysicsParams& p = setup_.physics;
-  const double support2 = 4.0 * double(p.h) * double(p.h);
+  const double support2 = walk_support2<double>(p);
   const uint8_t fluid = uint8_t(ParticleType::Fluid);
   std::vector<ProbeSample> out(points.size());
   for (size_t k = 0; k < points.size(); ++k) {

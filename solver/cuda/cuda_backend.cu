@@ -12,6 +12,7 @@
 #include "common/eos.h"
 #include "common/error.h"
 #include "solver/cuda/cuda_shifting.h"
+#include "solver/physics/walls.h"
 
 namespace sph {
 
@@ -67,8 +68,8 @@ std::vector<uint32_t> boundary_list_by_ghost_cell(const CellGrid& g, const Parti
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] == uint8_t(ParticleType::Fluid)) continue;
     const Vec3f n = p.normal[i];
-    const bool ghost = !(n.x == 0.f && n.y == 0.f && n.z == 0.f);
-    const uint32_t cell = ghost ? uint32_t(g.cell_of(g.wrapped(p.pos[i] + Vec3d(n) * 2.0))) : uint32_t(g.cell_count());
+    const uint32_t cell =
+        wall_has_normal(n) ? uint32_t(g.cell_of(g.wrapped(mdbc_ghost_node(p.pos[i], n)))) : uint32_t(g.cell_count());
     keyed.emplace_back(cell, uint32_t(i));
   }
   std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -206,7 +207,7 @@ void CudaBackend::setup(const BackendSetup& s) {
   const PhysicsParams& p = s.physics;
   int motion_slots = 0;
   for (int slot : s.motion_of_mk) motion_slots = std::max(motion_slots, slot + 1);
-  if (p.bound == BoundModel::MdbcNew && motion_slots > kMotionsPerLaunch)
+  if (wall_uses_acceleration(p.bound) && motion_slots > kMotionsPerLaunch)
     fail("the GPU backend's new mDBC takes at most ", kMotionsPerLaunch, " moving bodies, the case has ",
          motion_slots, " (use --device cpu)");
   grid_ = backend_cell_grid(p, gpu_cell_reach(p.dim));
@@ -290,8 +291,7 @@ void CudaBackend::upload(const ParticleArrays& p) {
   // which the correction walks, so they are never permuted.
   has_normals_ = p.normal.size() == n;
   const BoundModel bound = setup_.physics.bound;
-  if (bound != BoundModel::DBC && !has_normals_)
-    fail("mDBC (Boundary=2) needs boundary normals, and the particles have none (run gencase with Boundary=2)");
+  require_wall_normals(bound, has_normals_);
   if (has_normals_) {
     const std::vector<uint32_t> list = boundary_list_by_ghost_cell(grid_, p);
     std::vector<Vec3f> normals(list.size());
@@ -304,15 +304,15 @@ void CudaBackend::upload(const ParticleArrays& p) {
     normal_.release();
     bound_count_ = 0;
   }
-  if (bound != BoundModel::DBC)
+  if (wall_has_boundmode(bound))
     upload_vector(boundmode_, p.boundmode.size() == n ? p.boundmode : std::vector<uint8_t>(n, kBoundModeDbc));
   else
     boundmode_.release();
-  if (bound == BoundModel::MdbcNew) {
+  if (wall_has_tangential(bound)) {  // t_b = v_b until the first correction, and the mass beside it
     std::vector<float4> vv(n);
     for (size_t i = 0; i < n; ++i) {
-      const bool off = p.boundmode.size() == n && boundmode_is_off(p.boundmode[i]);
-      vv[i] = make_float4(p.vel[i].x, p.vel[i].y, p.vel[i].z, off ? 0.f : setup_.physics.mass_bound);
+      const uint8_t mode = p.boundmode.size() == n ? p.boundmode[i] : kBoundModeDbc;
+      vv[i] = make_float4(p.vel[i].x, p.vel[i].y, p.vel[i].z, wall_mass(mode, setup_.physics.mass_bound));
     }
     upload_vector(vel_visc_, vv);
   } else {
@@ -445,10 +445,8 @@ void CudaBackend::build_neighbours() {
 }
 
 void CudaBackend::boundary_correction(Stage stage, const MotionStep* motions, int motion_count) {
-  const BoundModel bound = setup_.physics.bound;
-  if (bound == BoundModel::DBC) return;
   // The original mDBC corrects before the predictor only (DESIGN.md section 6).
-  if (bound == BoundModel::MdbcVelZero && stage == Stage::Corrector) return;
+  if (!wall_corrects(setup_.physics.bound, stage)) return;
   time_begin(Pass::BoundaryCorrection);
   MotionBatch m;  // setup() checked that every slot fits one batch (new mDBC)
   m.count = std::min(motion_count, kMotionsPerLaunch);
@@ -468,7 +466,7 @@ void CudaBackend::boundary_correction(Stage stage, const MotionStep* motions, in
 }
 
 bool CudaBackend::boundmode_counts(uint64_t (&counts)[kBoundModeCount]) const {
-  if (setup_.physics.bound == BoundModel::DBC) return false;
+  if (!wall_has_boundmode(setup_.physics.bound)) return false;
   cuda_check(cudaEventSynchronize(counts_ready_), "boundmode_counts");
   for (int k = 0; k < kBoundModeCount; ++k) counts[k] = host_counts_[k];
   return true;

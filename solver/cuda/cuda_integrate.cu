@@ -46,7 +46,7 @@ __global__ void symplectic_predictor_kernel(IntegrationArgs a, double dt) {
     const ParticleUpdate u = symplectic_predict_fluid(Vec3f(vr.x, vr.y, vr.z), vr.w, Vec3f(ad.x, ad.y, ad.z), ad.w,
                                                       a.p.gravity, dt);
     store_fluid(a, i, q, x + u.dx, u);
-  } else if (bound_density_integrated(a.p, d, i)) {
+  } else if (wall_integrates_density(a.p.bound, d.boundmode, i)) {
     d.velrho[i].w = symplectic_predict_bound_rho(vr.w, ad.w, a.p.rho0, dt);
   }
 }
@@ -63,7 +63,7 @@ __global__ void symplectic_corrector_kernel(IntegrationArgs a, double dt) {
                                                       Vec3f(ad.x, ad.y, ad.z), ad.w, a.p.gravity, dt);
     const Vec3d x0 = absolute_position(a.grid, d.pos_pre[i]);
     store_fluid(a, i, d.pos[i], x0 + u.dx, u);
-  } else if (bound_density_integrated(a.p, d, i)) {
+  } else if (wall_integrates_density(a.p.bound, d.boundmode, i)) {
     d.velrho[i].w = symplectic_correct_bound_rho(pre.w, rho_half, ad.w, a.p.rho0, dt);
   }
 }
@@ -79,7 +79,7 @@ __global__ void verlet_kernel(IntegrationArgs a, double dt, bool euler) {
                                           Vec3f(ad.x, ad.y, ad.z), ad.w, a.p.gravity, dt, euler);
     const float4 q = d.pos[i];
     store_fluid(a, i, q, absolute_position(a.grid, q) + u.dx, u);
-  } else if (bound_density_integrated(a.p, d, i)) {
+  } else if (wall_integrates_density(a.p.bound, d.boundmode, i)) {
     d.velrho[i].w = verlet_bound_rho(vr.w, prev.w, ad.w, a.p.rho0, dt, euler);
   }
 }

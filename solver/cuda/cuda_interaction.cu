@@ -7,7 +7,7 @@
 #include "solver/cuda/device_particles.h"
 #include "solver/cuda/neighbour_walk.cuh"
 #include "solver/cuda/warp_walk.cuh"
-#include "solver/physics/boundmode.h"
+#include "solver/physics/walls.h"
 
 namespace sph {
 
@@ -39,12 +39,13 @@ __device__ __forceinline__ NeighbourData neighbour_data(const PhysicsParams& p, 
   nd.press = tait_pressure(p.eos, nd.rho);
   if (O::kernel(p) == KernelType::CubicSpline) nd.tensile = tensile_coef(nd.press, nd.rho);
   nd.mass = nd.fluid ? p.mass_fluid : p.mass_bound;
-  if (O::bound(p) == BoundModel::MdbcNew && !nd.fluid && d.vel_visc) {
-    const float4 t = d.vel_visc[j];  // one 16-byte load: the viscous velocity and the mass (0 when off)
+  if (wall_has_tangential(O::bound(p)) && !nd.fluid && d.vel_visc) {
+    // One 16-byte load: t_b and the mass, which the correction stored as wall_mass(boundmode_j).
+    const float4 t = d.vel_visc[j];
     nd.vel_visc = Vec3f(t.x, t.y, t.z);
     nd.mass = t.w;
-  } else if (O::bound(p) != BoundModel::DBC && !nd.fluid && d.boundmode && boundmode_is_off(d.boundmode[j])) {
-    nd.mass = 0.f;
+  } else if (wall_has_boundmode(O::bound(p)) && !nd.fluid && d.boundmode && boundmode_is_off(d.boundmode[j])) {
+    nd.mass = 0.f;  // wall_neighbour_mass (physics/walls.h), written out: see there
   }
   if (sps && nd.fluid) nd.tau = d.tau[j];
   return nd;
@@ -84,16 +85,14 @@ __device__ __forceinline__ void reduce_max3(uint32_t a, uint32_t b, uint32_t c, 
 // A non-negative float as orderable bits; NaN counts as 0 (the CPU's fmax ignores NaN too).
 __device__ __forceinline__ uint32_t max_bits(float v) { return v > 0.f ? __float_as_uint(v) : 0u; }
 
-// Per-variant tuning of the interaction kernel, measured at 5.3 M particles (docs/PERFORMANCE.md);
-// the other variants keep the defaults (unmeasured).
-// - min_blocks: blocks a multiprocessor must fit (so registers <= 65536 / (blocks x kBlock)). On
-//   the H100: 8 (64 registers) for the 3D DBC variant (2 bytes of spills; the step 35.64 -> 33.03
-//   ms, v6) and the 3D new-mDBC variant (40 bytes of spills; 47.13 -> 40.90 ms, where 6 blocks,
-//   76 registers, gave 44.07; v7).
-// - walk_tiles: tiles per body flush of the warp walk (warp_walk.cuh), 0 for the plain walk. On
-//   the H200 (v10): 4 tiles take the 3D new mDBC's step from 38.19 to 35.99 ms, while they slow
-//   the 3D DBC step (32.93 -> 33.49 ms; 1 tile: 38.13). A heavier pair body (the new mDBC's wall
-//   velocity and mass) pays for the tile tests; DBC's does not.
+// Per-variant tuning of the interaction kernel; variants without a specialisation keep the
+// defaults. The measurements behind each value are in docs/PERFORMANCE.md (v6, v7, v10).
+// - min_blocks: how many blocks of kBlock threads a multiprocessor must hold at once, which caps
+//   the registers at 65536 / (min_blocks x kBlock). 8 (64 registers) for the 3D DBC and new-mDBC
+//   variants: the occupancy it buys is worth more than the few bytes it spills.
+// - walk_tiles: candidate tiles per body flush of the warp walk (warp_walk.cuh), 0 for the plain
+//   walk. 4 for the 3D new mDBC, whose heavier pair body (the wall's t_b and mass, one more
+//   16-byte load) repays the walk's tile tests; DBC's lighter body does not, so it walks plainly.
 template <class O>
 struct InteractionTuning {
   static constexpr int min_blocks = 1, walk_tiles = 0;
@@ -114,7 +113,7 @@ __global__ void __launch_bounds__(kBlock, InteractionTuning<O>::min_blocks) inte
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   const uint32_t active = a.cell_start[a.grid.cell_count()];
   if (i == 0) a.out->active = active;
-  const float support2 = 4.f * p.h * p.h;
+  const float support2 = walk_support2<float>(p);
   const bool cubic = O::kernel(p) == KernelType::CubicSpline;
   const uint8_t fluid_type = uint8_t(ParticleType::Fluid);
   const bool in = i < active;
@@ -122,9 +121,10 @@ __global__ void __launch_bounds__(kBlock, InteractionTuning<O>::min_blocks) inte
   const float4 vr = in ? d.velrho[i] : make_float4(0.f, 0.f, 0.f, 0.f);
   const Vec3f vel(vr.x, vr.y, vr.z);
   const bool fluid = in && type_of(qi) == fluid_type;
-  // A boundary particle gathers continuity (DBC), except the new mDBC's corrected particles,
-  // which keep the density of the correction.
-  const bool bound = in && !fluid && (O::bound(p) != BoundModel::MdbcNew || bound_density_integrated(p, d, i));
+  // A boundary particle gathers continuity where it integrates its density (physics/walls.h): a
+  // variant whose model keeps no corrected densities settles it at compile time.
+  const bool bound = in && !fluid &&
+                     (!wall_keeps_corrected_density(O::bound(p)) || wall_integrates_density(p.bound, d.boundmode, i));
   SelfData si;
   si.vel = vel;
   si.rho = vr.w;
@@ -190,7 +190,7 @@ __global__ void __launch_bounds__(kBlock) sps_kernel(InteractionArgs a) {
   const Vec3f vi(vr.x, vr.y, vr.z);
   VelGrad g;
   for_each_neighbour(a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi),
-                     4.f * p.h * p.h, [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
+                     walk_support2<float>(p), [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
                        if (j == i) return;
                        sps_gradient_pair<O>(p, vi, neighbour_data<O>(p, d, j, type_of(q) == uint8_t(ParticleType::Fluid), false),
                                             dr, r2, g);

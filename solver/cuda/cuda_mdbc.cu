@@ -1,20 +1,20 @@
 // The mDBC boundary correction on the device (DESIGN.md section 6), as the CPU's
 // cpu/cpu_mdbc.cpp: per boundary particle with a normal, ghost-node sums over the fluid
 // around x_g = x_b + 2 n_b (from the ghost's own cell, wrapped into the period) and the
-// reconstruction of solver/physics/mdbc.h. Counts how many particles took each BoundMode.
+// reconstruction of solver/physics/mdbc.h, by the rules of physics/walls.h. Counts how many
+// particles took each BoundMode.
 #include "solver/cuda/device_memory.h"
 #include "solver/cuda/device_particles.h"
 #include "solver/cuda/neighbour_walk.cuh"
 #include "solver/physics/boundmode.h"
 #include "solver/physics/mdbc.h"
+#include "solver/physics/walls.h"
 
 namespace sph {
 
 namespace {
 
 constexpr int kBlock = 128;
-
-__device__ __forceinline__ uint8_t boundmode_of(MdbcBranch br) { return uint8_t(1 + int(br)); }
 
 template <int D, KernelType K>
 __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionBatch motions,
@@ -33,10 +33,10 @@ __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionB
   const bool bound = i < a.cell_start[grid.cell_count()] && d.type[i] != fluid;
   const float3 n3 = bound ? d.normal[t] : make_float3(0.f, 0.f, 0.f);  // normals are in list order
   const Vec3f nb(n3.x, n3.y, n3.z);
-  const bool corrected = bound && !(nb.x == 0.f && nb.y == 0.f && nb.z == 0.f);
-  // The ghost node x_g = x_b + 2 n_b, wrapped into the period, in its own cell.
+  const bool corrected = bound && wall_has_normal(nb);
+  // The ghost node, wrapped into the period, in its own cell.
   const Vec3d xb = corrected ? absolute_position(grid, d.pos[i]) : Vec3d{};
-  const Vec3d xg = grid.wrapped(xb + Vec3d(nb) * 2.0);
+  const Vec3d xg = grid.wrapped(mdbc_ghost_node(xb, nb));
   const CellCoord cg = cell_coord_of(grid, xg);
   const Vec3d og = cell_origin(grid, cg);
   // Float sums about rho0 (FP32 throughput; mdbc.h says why no digits are lost).
@@ -44,7 +44,7 @@ __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionB
   // Rows of cells without fluid are skipped (a dry wall walks nothing): the sums are the same.
   if (corrected)
     for_each_neighbour(
-        grid, a.cell_start, d.pos, cg, Vec3f(xg - og), 4.f * p.h * p.h,
+        grid, a.cell_start, d.pos, cg, Vec3f(xg - og), walk_support2<float>(p),
         [&](uint32_t j, const Vec3f& dr, float, const float4& q) {
           if (type_of(q) != fluid) return;
           const float4 vr = d.velrho[j];
@@ -52,25 +52,22 @@ __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionB
         },
         a.cell_has_fluid);
   if (bound) {
-    uint8_t mode = kBoundModeDbc;
+    uint8_t mode = kBoundModeDbc;  // no normal: stays DBC
     if (corrected) {
       float4 vr = d.velrho[i];
-      if (p.bound != BoundModel::MdbcNew) {
-        const MdbcOriginalResult<float> r = mdbc_original(s, nb, p.rho0, p.dp);
-        vr.w = r.rho;
-        mode = boundmode_of(r.branch);
-      } else {
-        Vec3f accel{};
+      Vec3f accel{};
+      if (wall_uses_acceleration(p.bound)) {
         const uint16_t mk = d.mk[i];
         const int slot = (mk < mk_count ? motion_of_mk[mk] : -1) - motions.first;
         if (d.type[i] == uint8_t(ParticleType::Moving) && slot >= 0 && slot < motions.count)
           accel = Vec3f(motion_acceleration(motions.steps[slot], xb));
-        const MdbcNewResult<float> r = mdbc_new(s, nb, Vec3f(vr.x, vr.y, vr.z), accel, mdbc_new_params(p));
-        vr.w = r.rho;
-        mode = boundmode_of(r.branch);
-        d.vel_visc[i] =
-            make_float4(r.tangential.x, r.tangential.y, r.tangential.z, boundmode_is_off(mode) ? 0.f : p.mass_bound);
       }
+      const WallCorrection<float> r = mdbc_correct(p.bound, s, nb, Vec3f(vr.x, vr.y, vr.z), accel, mdbc_new_params(p));
+      vr.w = r.rho;
+      mode = r.boundmode;
+      // The viscous term's t_b and, beside it, the mass a fluid neighbour sees.
+      if (wall_has_tangential(p.bound))
+        d.vel_visc[i] = make_float4(r.tangential.x, r.tangential.y, r.tangential.z, wall_mass(mode, p.mass_bound));
       d.velrho[i] = vr;
     }
     d.boundmode[i] = mode;

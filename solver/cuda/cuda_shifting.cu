@@ -3,8 +3,8 @@
 // pair term and displacement of solver/physics/shifting.h.
 #include "solver/cuda/cuda_shifting.h"
 #include "solver/cuda/neighbour_walk.cuh"
-#include "solver/physics/boundmode.h"
 #include "solver/physics/shifting.h"
+#include "solver/physics/walls.h"
 
 namespace sph {
 
@@ -21,16 +21,17 @@ __global__ void __launch_bounds__(kBlock) shifting_kernel(ShiftingArgs a, double
   if (i >= a.cell_start[a.grid.cell_count()]) return;
   const float4 qi = d.pos[i];
   if (type_of(qi) != uint8_t(ParticleType::Fluid)) return;
-  const bool has_boundmode = p.bound != BoundModel::DBC && d.boundmode;
+  const bool has_boundmode = wall_has_boundmode(p.bound) && d.boundmode;
   const float4 vr = d.velrho[i];
   ShiftAccum acc;
   for_each_neighbour(a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi),
-                     4.f * p.h * p.h, [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
+                     walk_support2<float>(p), [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
                        if (j == i) return;
                        ShiftNeighbour nj;
                        nj.type = ParticleType(type_of(q));
                        nj.rho = d.velrho[j].w;
                        if (nj.type == ParticleType::Fluid) nj.mass = p.mass_fluid;
+                       // wall_neighbour_mass (physics/walls.h), written out: see there.
                        else nj.mass = has_boundmode && boundmode_is_off(d.boundmode[j]) ? 0.f : p.mass_bound;
                        shift_pair<O>(p, vr.w, nj, dr, r2, acc);
                      });

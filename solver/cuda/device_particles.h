@@ -18,6 +18,7 @@
 #include "solver/physics/motion.h"
 #include "solver/physics/pair_terms.h"
 #include "solver/physics/params.h"
+#include "solver/physics/walls.h"
 
 namespace sph {
 
@@ -34,7 +35,8 @@ struct DeviceParticles {
   float3* normal = nullptr;      // normals by bound-list slot (not particle index), null when the case has none
   uint8_t* boundmode = nullptr;  // mDBC: BoundMode code of boundary particles; null for DBC
   float4* vel_visc = nullptr;    // new mDBC, boundary particles: the velocity of the viscous term
-                                 // (xyz) and the mass a neighbour sees (w: 0 when off); else null
+                                 // (xyz) and the mass a neighbour sees (w: wall_mass of its
+                                 // boundmode, physics/walls.h, written with it); else null
   Sym3f* tau = nullptr;          // SPS stress, null unless 3D laminar+SPS
   uint32_t n = 0;
 };
@@ -89,12 +91,6 @@ void launch_renumber(uint32_t* list, uint32_t count, const uint32_t* order, uint
 // flags[c] = 1 for every cell c holding an active fluid particle (flags zeroed by the caller).
 void launch_cell_fluid_flags(const DeviceParticles& d, const uint32_t* cell_start, uint32_t cell_count,
                              uint8_t* flags, cudaStream_t s);
-
-// Whether boundary particle i integrates its density (DBC, SlipMode 1, or a new-mDBC particle
-// left as DBC); the new mDBC's corrected particles keep the density of the correction.
-SPH_HD SPH_INLINE bool bound_density_integrated(const PhysicsParams& p, const DeviceParticles& d, uint32_t i) {
-  return p.bound != BoundModel::MdbcNew || d.boundmode[i] == kBoundModeDbc;
-}
 
 // --- interaction (cuda_interaction.cu) --------------------------------------------------
 // variant: select_variant() of the physics, -1 for the generic path.

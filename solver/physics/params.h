@@ -70,6 +70,14 @@ struct PhysicsParams {
   bool tensile_control = false;  // TensileControl = 1: (p_j - p_i) where p_i < 0 (pair_terms.h)
 };
 
+// (2h)^2, the cut-off r^2 < (2h)^2 of the neighbour walks, from the float h of the pair terms:
+// T = double for the CPU's walks over double positions, T = float for the device's over float
+// offsets. (kc.support2 is the float of 4h^2 in double, one ulp off this for many h.)
+template <class T>
+SPH_HD SPH_INLINE T walk_support2(const PhysicsParams& p) {
+  return T(4) * T(p.h) * T(p.h);
+}
+
 // Builds PhysicsParams from a resolved case (host only).
 inline PhysicsParams make_physics_params(const CaseDescription& cd, BoundModel bound) {
   const Constants& c = cd.constants;

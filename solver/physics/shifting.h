@@ -33,19 +33,17 @@
 // Why: the continuity equation is the time derivative of the kernel sum (d/dt sum_j m W_ij =
 // sum_j m v_ij . gradW_ij), so each particle's density follows its kernel sum, which the flow's
 // particle disorder raises. Shifting undoes the disorder and lowers the kernel sums, which the
-// continuity equation never sees: each cycle ratchets the density up (examples/05 at D/dp 8:
-// +7.6 kg/m^3 in 2 s in the closed channel while the kernel sums stay put). Over all particles
-// the shifts change the kernel sums by 2 sum_i dr_i . sum_j m_j gradW_ij, which the
-// 2 rho_i grad C_i term gives back. The form: the ALE continuity of a particle carried by
-// v + dr_s/dt, D rho/Dt = -rho div(v + dr_s/dt) + div(rho dr_s/dt) (as in delta-plus-SPH's
-// consistent shifting), with the solver's continuity for the first term and the symmetric sum
-// for the flux, gives sum_j V_j [2 rho_i dr_i + (rho_j - rho_i) dr_j] . gradW_ij; taking dr_j as
-// dr_i there (the error is a product of two differences) makes it one pass, the formula above.
-// (A second pass with the neighbours' dr_j gave the same mean density in 05.) grad rho alone
-// is the Taylor correction of Lind et al. (2012): zero for a uniform density, it leaves the
-// ratchet (05 at D/dp 8: 1007.4 against 1007.6 kg/m^3 at 2 s). The velocity is not corrected:
-// a Taylor term there does not conserve momentum and made 05's drag worse (Cd +5.8 % against
-// +2.3 % at D/dp 8).
+// continuity equation never sees: without the correction each cycle ratchets the density of a
+// closed domain up while its kernel sums stay put. Over all particles the shifts change the
+// kernel sums by 2 sum_i dr_i . sum_j m_j gradW_ij, which the 2 rho_i grad C_i term gives back.
+// The form: the ALE continuity of a particle carried by v + dr_s/dt, D rho/Dt = -rho div(v +
+// dr_s/dt) + div(rho dr_s/dt) (as in delta-plus-SPH's consistent shifting), with the solver's
+// continuity for the first term and the symmetric sum for the flux, gives
+// sum_j V_j [2 rho_i dr_i + (rho_j - rho_i) dr_j] . gradW_ij; taking dr_j as dr_i there (the
+// error is a product of two differences) makes it one pass, the formula above. grad rho alone,
+// the Taylor correction of Lind et al. (2012), is zero for a uniform density and so leaves the
+// ratchet. The velocity is not corrected: a Taylor term there would not conserve momentum. (The
+// runs of examples/05 that chose this form are in the commit that added it, bf8c08c.)
 //
 // The backends gather the sums per fluid particle in a pass at the start of the Symplectic
 // corrector (positions and velocities at n+1/2, the neighbour list of the corrector's

@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "common/particle_file.h"
 #include "solver/backend.h"
+#include "solver/physics/walls.h"
 #include "solver/run/motion_driver.h"
 #include "solver/run/output.h"
 #include "solver/run/output_schedule.h"
@@ -22,34 +23,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* name_of(BoundModel b, SlipMode s) {
-  if (b == BoundModel::DBC) return "DBC (Boundary=1)";
-  if (b == BoundModel::MdbcVelZero) return "mDBC, SlipMode=1 (vel=0)";
-  return s == SlipMode::FreeSlip ? "new mDBC, SlipMode=3 (free-slip)" : "new mDBC, SlipMode=2 (no-slip)";
-}
+// The wall model's table and rules: solver/physics/walls.h.
+const char* name_of(BoundModel b, SlipMode s) { return wall_model_row(wall_model_of(b, s)).name; }
 
-BoundModel bound_model(const Parameters& p) {
-  if (p.boundary == BoundaryMethod::DBC) return BoundModel::DBC;
-  return p.slip_mode == SlipMode::VelZero ? BoundModel::MdbcVelZero : BoundModel::MdbcNew;
-}
+BoundModel bound_model(const Parameters& p) { return wall_bound(wall_model_of(p)); }
 
-void apply_boundary_override(Parameters& p, const std::string& b) {
-  if (b.empty()) return;
-  if (b == "dbc") {
-    p.boundary = BoundaryMethod::DBC;
-  } else if (b == "mdbc") {
-    p.boundary = BoundaryMethod::MDBC;
-    p.slip_mode = SlipMode::VelZero;
-  } else if (b == "mdbc-noslip") {
-    p.boundary = BoundaryMethod::MDBC;
-    p.slip_mode = SlipMode::NoSlip;
-  } else if (b == "mdbc-freeslip") {
-    p.boundary = BoundaryMethod::MDBC;
-    p.slip_mode = SlipMode::FreeSlip;
-  } else {
-    fail("--boundary: expected dbc, mdbc, mdbc-noslip or mdbc-freeslip, got '", b, "'");
-  }
-}
+void apply_boundary_override(Parameters& p, const std::string& b) { resolve_wall_model(p, b); }
 
 // The wall model at start-up: the case's choice, the override, and how many boundary particles
 // have a normal (mDBC) or none (DBC: both kinds mix in one case).
@@ -58,12 +37,12 @@ void print_walls(const ParticleArrays& p, bool has_normals, const char* case_mod
   size_t with = 0, without = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] == uint8_t(ParticleType::Fluid)) continue;
-    const bool n = has_normals && i < p.normal.size() && norm2(p.normal[i]) > 0.f;
+    const bool n = has_normals && i < p.normal.size() && wall_has_normal(p.normal[i]);
     (n ? with : without) += 1;
   }
   std::printf("solve: walls: the case asks for %s", case_model);
   if (!override_.empty()) std::printf("; --boundary %s overrides it", override_.c_str());
-  if (bmodel != BoundModel::DBC)
+  if (wall_has_boundmode(bmodel))
     std::printf("; %zu boundary particles with a normal (mDBC), %zu without (DBC)", with, without);
   std::printf("\n");
 }
@@ -192,14 +171,13 @@ RunSummary run_simulation(const RunOptions& opt) {
   const SlipMode case_slip = par.slip_mode;
   apply_boundary_override(par, opt.boundary);
   const BoundModel bmodel = bound_model(par);
-  if (bmodel != BoundModel::DBC && !cd.has_normals)
-    fail("mDBC needs boundary normals, and the case has none (run gencase with Boundary=2)");
+  require_wall_normals(bmodel, cd.has_normals);
   check_shifting(par, cd.constants.dim);
   if (par.tensile_control != 0 && par.tensile_control != 1)
     fail("TensileControl = ", par.tensile_control, ": expected 0 (the pressure term sums p_i + p_j, as ",
          "DualSPHysics) or 1 (the tensile instability control: p_j - p_i where p_i < 0)");
-  if (bmodel == BoundModel::MdbcNew && par.visco_bound_factor != 1.0)
-    std::fprintf(stderr, "warning: ViscoBoundFactor = %g; the new mDBC expects 1\n", par.visco_bound_factor);
+  if (const std::string w = wall_visco_bound_factor_warning(bmodel, par.visco_bound_factor); !w.empty())
+    std::fprintf(stderr, "warning: %s\n", w.c_str());
 
   DeviceKind kind = DeviceKind::Cpu;
   if (opt.device == "gpu") {
@@ -316,7 +294,7 @@ RunSummary run_simulation(const RunOptions& opt) {
 
   const DtParams dtp = make_dt_params(cd);
   const bool symplectic = par.step_algorithm == StepAlgorithm::Symplectic;
-  const bool mdbc_corrector = bmodel == BoundModel::MdbcNew;
+  const bool mdbc_corrector = wall_corrects(bmodel, Stage::Corrector);
   const uint64_t step0 = step;
   uint64_t bm_sum[kBoundModeCount] = {}, bm_steps = 0;  // mDBC branch counts summed over the steps
   uint64_t dt_at_min = 0;  // steps whose dt was raised to DtMin

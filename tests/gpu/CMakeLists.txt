@@ -1,6 +1,7 @@
 # GPU tests (label `gpu`): CPU and CUDA backends compared. They build without CUDA too and
 # skip (GTEST_SKIP) where no GPU or no CUDA backend exists.
-sph_add_test(test_gpu_backend SOURCES test_cpu_vs_gpu.cpp test_gpu_download.cpp test_gpu_probes.cpp LIBS sph_solver_testkit LABELS "gpu")
+sph_add_test(test_gpu_backend SOURCES test_cpu_vs_gpu.cpp test_gpu_download.cpp test_gpu_probes.cpp
+             test_wall_decisions_gpu.cpp LIBS sph_solver_testkit LABELS "gpu")
 target_include_directories(test_gpu_backend PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # A still-water case writer for timing `solve` where gencase cannot be built (the GPU machine).
@@ -15,4 +16,17 @@ if(SPH_HAVE_CUDA)
   # The interaction's warp walk on the device against the plain walk.
   sph_add_test(test_gpu_warp_walk SOURCES test_warp_walk.cu LIBS sph_solver CUDA::cudart LABELS "gpu")
   target_include_directories(test_gpu_warp_walk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # The wall models' rules (solver/physics/walls.h) evaluated in a kernel against the host.
+  sph_add_test(test_gpu_walls_kernel SOURCES test_walls_kernel.cu LIBS sph_common CUDA::cudart LABELS "gpu")
+  target_include_directories(test_gpu_walls_kernel PRIVATE ${PROJECT_SOURCE_DIR}/tests/solver)
+else()
+  # Without the CUDA backend, where nvcc exists: the rules' kernel must still compile.
+  find_program(SPH_NVCC nvcc HINTS /usr/local/cuda/bin)
+  if(SPH_NVCC)
+    add_test(NAME walls_kernel_compiles_with_nvcc
+      COMMAND ${SPH_NVCC} -std=c++17 -arch=sm_90 --expt-relaxed-constexpr -I${PROJECT_SOURCE_DIR}
+              -I${PROJECT_SOURCE_DIR}/tests/solver -c ${CMAKE_CURRENT_SOURCE_DIR}/test_walls_kernel.cu
+              -o ${CMAKE_CURRENT_BINARY_DIR}/test_walls_kernel_nvcc_check.o)
+    set_tests_properties(walls_kernel_compiles_with_nvcc PROPERTIES LABELS "unit" TIMEOUT 120)
+  endif()
 endif()

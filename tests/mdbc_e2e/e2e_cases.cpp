@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "common/kernels.h"
 #include "solver/physics/boundmode.h"
+#include "solver/physics/walls.h"
 #include "solver/run/output.h"
 #include "solver/run/simulation.h"
 #include "channel_builder.h"
@@ -71,6 +72,15 @@ double max_fluid_speed(const ParticleArrays& p) {
   for (size_t i = 0; i < p.size(); ++i)
     if (is_fluid(p, i)) v = std::max(v, double(norm(p.vel[i])));
   return v;
+}
+
+// The SlipMode a case built in memory gets for o.boundary (solve's --boundary, physics/walls.h):
+// the model's own, and the new mDBC's no-slip for DBC or no override (the builders' normals are
+// then the case's; solve's override sets the rest).
+SlipMode built_slip(const E2eOptions& o) {
+  if (o.boundary.empty()) return SlipMode::NoSlip;
+  const WallModel m = wall_model_from_option(o.boundary);
+  return m == WallModel::Dbc ? SlipMode::NoSlip : wall_model_row(m).slip;
 }
 
 std::string work_dir(const E2eOptions& o, const char* def) {
@@ -208,9 +218,7 @@ PoiseuilleResult run_poiseuille(const E2eOptions& o, int across, double t_end_ov
   PoiseuilleResult res;
   res.across = across;
   const double tau = kL * kL / (kPi * kPi * kNu);
-  const SlipMode slip = o.boundary == "mdbc-freeslip" ? SlipMode::FreeSlip
-                        : o.boundary == "mdbc"        ? SlipMode::VelZero
-                                                      : SlipMode::NoSlip;
+  const SlipMode slip = built_slip(o);
   const BuiltCase bc = build_channel(across, slip, t_end_over_tau * tau, 0.05 * tau);
   const std::string dir = work_dir(o, "poiseuille");
   const std::string casep = write_case(bc, dir + "/case", "channel");
@@ -263,9 +271,7 @@ CouetteResult run_couette(const E2eOptions& o, int across, double t_end_over_tau
   CouetteResult res;
   res.across = across;
   const double d = kCouetteGap, U = kCouetteU, nu = kCouetteNu, tau = d * d / (kPi * kPi * nu);
-  const SlipMode slip = o.boundary == "mdbc-freeslip" ? SlipMode::FreeSlip
-                        : o.boundary == "mdbc"        ? SlipMode::VelZero
-                                                      : SlipMode::NoSlip;
+  const SlipMode slip = built_slip(o);
   const BuiltCase bc = build_couette(across, slip, t_end_over_tau * tau, 0.05 * tau);
   const std::string dir = work_dir(o, "couette");
   res.run = solve(write_case(bc, dir + "/case", "couette"), dir + "/out", o);
@@ -319,7 +325,7 @@ CouetteResult run_couette(const E2eOptions& o, int across, double t_end_over_tau
 }
 
 bool channel_restart_is_bitwise(const E2eOptions& o) {
-  const SlipMode slip = o.boundary == "mdbc" ? SlipMode::VelZero : SlipMode::NoSlip;
+  const SlipMode slip = built_slip(o);
   const BuiltCase bc = build_channel(25, slip, 0.3, 0.1);
   const std::string dir = work_dir(o, "restart");
   E2eOptions full = o;

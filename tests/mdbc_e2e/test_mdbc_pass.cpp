@@ -76,24 +76,24 @@ void run_case(BoundModel model, SlipMode slip, bool moving = false) {
   np.no_slip = slip != SlipMode::FreeSlip;
   int checked = 0, far_ghosts = 0, wrapped = 0, dbc = 0;
   for (size_t i = 0; i < b.size(); ++i) {
-    if (b.type_[i] == uint8_t(ParticleType::Fluid)) continue;
-    const Vec3f n = b.normal_[i];
+    if (b.types()[i] == uint8_t(ParticleType::Fluid)) continue;
+    const Vec3f n = b.normals()[i];
     if (n.x == 0.f && n.z == 0.f) {
-      EXPECT_EQ(b.boundmode_[i], kBoundModeDbc);
+      EXPECT_EQ(b.boundmodes()[i], kBoundModeDbc);
       ++dbc;
       continue;
     }
-    const Vec3d xg = b.pos_[i] + Vec3d(n) * 2.0;
-    far_ghosts += norm(xg - b.pos_[i]) > 2 * h;
+    const Vec3d xg = b.positions()[i] + Vec3d(n) * 2.0;
+    far_ghosts += norm(xg - b.positions()[i]) > 2 * h;
     MdbcGhostSums<2, double> sums;
     bool crossed = false;
     for (size_t j = 0; j < b.size(); ++j) {
-      if (b.type_[j] != uint8_t(ParticleType::Fluid)) continue;
-      Vec3d d = xg - b.pos_[j];
+      if (b.types()[j] != uint8_t(ParticleType::Fluid)) continue;
+      Vec3d d = xg - b.positions()[j];
       const double img = period * std::round(d.x / period);
       crossed |= img != 0 && d.x * d.x + d.z * d.z >= 4 * h * h && (d.x - img) * (d.x - img) + d.z * d.z < 4 * h * h;
       d.x -= img;
-      sums.add_neighbour<KernelType::Wendland, float>(pp.kc, Vec3f(d), pp.mass_fluid, b.rho_[j], b.vel_[j]);
+      sums.add_neighbour<KernelType::Wendland, float>(pp.kc, Vec3f(d), pp.mass_fluid, b.densities()[j], b.velocities()[j]);
     }
     wrapped += crossed;
     float rho_ref;
@@ -104,14 +104,14 @@ void run_case(BoundModel model, SlipMode slip, bool moving = false) {
       mode_ref = uint8_t(1 + int(r.branch));
     } else {
       const Vec3f accel = moving ? Vec3f(ms.acc) : Vec3f{};
-      const MdbcNewResult<float> r = mdbc_new(sums, n, b.vel_[i], accel, np);
+      const MdbcNewResult<float> r = mdbc_new(sums, n, b.velocities()[i], accel, np);
       rho_ref = r.rho;
       mode_ref = uint8_t(1 + int(r.branch));
-      EXPECT_NEAR(b.vel_visc_[i].x, r.tangential.x, 1e-5f) << "particle " << i;
-      EXPECT_NEAR(b.vel_visc_[i].z, r.tangential.z, 1e-5f) << "particle " << i;
+      EXPECT_NEAR(b.tangential_velocities()[i].x, r.tangential.x, 1e-5f) << "particle " << i;
+      EXPECT_NEAR(b.tangential_velocities()[i].z, r.tangential.z, 1e-5f) << "particle " << i;
     }
-    EXPECT_EQ(b.boundmode_[i], mode_ref) << "particle " << i;
-    EXPECT_NEAR(b.rho_[i], rho_ref, 1e-5 * rho_ref) << "particle " << i;
+    EXPECT_EQ(b.boundmodes()[i], mode_ref) << "particle " << i;
+    EXPECT_NEAR(b.densities()[i], rho_ref, 1e-5 * rho_ref) << "particle " << i;
     ++checked;
   }
   std::printf("checked %d boundary particles (%d ghosts beyond 2h of their particle, %d with neighbours only "

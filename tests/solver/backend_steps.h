@@ -12,15 +12,13 @@
 #include "common/particle_file.h"
 #include "solver/backend.h"
 #include "solver/physics/timestep.h"
+#include "solver/physics/walls.h"
 #include "solver/run/motion_driver.h"
 
 namespace sph::test {
 
-// The wall model of a case, as solve resolves it (Boundary, SlipMode).
-inline BoundModel bound_model_of(const Parameters& p) {
-  if (p.boundary == BoundaryMethod::DBC) return BoundModel::DBC;
-  return p.slip_mode == SlipMode::VelZero ? BoundModel::MdbcVelZero : BoundModel::MdbcNew;
-}
+// The wall model of a case, as solve resolves it (Boundary, SlipMode; solver/physics/walls.h).
+inline BoundModel bound_model_of(const Parameters& p) { return wall_bound(wall_model_of(p)); }
 
 inline BackendSetup backend_setup_for(const CaseDescription& cd) {
   const Parameters& par = cd.parameters;
@@ -58,7 +56,7 @@ inline SteppedRun run_steps(Backend& b, const CaseDescription& cd, const Particl
   const DtParams dtp = make_dt_params(cd);
   MotionDriver motion(cd);
   double time = 0;
-  const bool mdbc_corrector = bound_model_of(par) == BoundModel::MdbcNew;
+  const bool mdbc_corrector = wall_corrects(bound_model_of(par), Stage::Corrector);
   for (int step = 0; step < steps; ++step) {
     b.build_neighbours();
     {

@@ -85,8 +85,8 @@ TEST_P(Conservation, MomentumToRoundingAndMassExactly) {
   Vec3d fsum{};
   double fabs_sum = 0;
   for (size_t i = 0; i < b.size(); ++i) {
-    fsum += Vec3d(b.ace_[i]) * m;
-    fabs_sum += m * double(norm(b.ace_[i]));
+    fsum += Vec3d(b.accelerations()[i]) * m;
+    fabs_sum += m * double(norm(b.accelerations()[i]));
   }
   ASSERT_GT(fabs_sum, 0);
   EXPECT_LT(norm(fsum) / fabs_sum, 1e-6) << "force sum " << fsum.x << "," << fsum.y << "," << fsum.z;

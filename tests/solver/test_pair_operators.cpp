@@ -60,11 +60,11 @@ double shear_wave_error(double dp) {
   const double h = s.bc.cd.constants.h, amp = nu * U * k * k;
   double worst = 0;
   for (size_t i = 0; i < s.b.size(); ++i) {
-    const double z = s.b.pos_[i].z;
+    const double z = s.b.positions()[i].z;
     if (z < 2 * h || z > depth - 2 * h) continue;  // full kernel support only
     const double ref = -amp * std::sin(k * z);
-    worst = std::max(worst, std::fabs(double(s.b.ace_[i].x) - ref) / amp);
-    EXPECT_NEAR(s.b.ace_[i].z, 0.0, 1e-6 * amp);
+    worst = std::max(worst, std::fabs(double(s.b.accelerations()[i].x) - ref) / amp);
+    EXPECT_NEAR(s.b.accelerations()[i].z, 0.0, 1e-6 * amp);
   }
   return worst;
 }
@@ -89,9 +89,9 @@ double surface_ddt(DensityDiffusion ddt) {
   const double h = s.bc.cd.constants.h;
   double worst = 0;
   for (size_t i = 0; i < s.b.size(); ++i) {
-    const double z = s.b.pos_[i].z;
+    const double z = s.b.positions()[i].z;
     if (z > 2 * h && z < depth - 2 * h) continue;
-    worst = std::max(worst, std::fabs(double(s.b.drho_[i])));
+    worst = std::max(worst, std::fabs(double(s.b.density_rates()[i])));
   }
   return worst;
 }

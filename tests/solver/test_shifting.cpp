@@ -463,20 +463,20 @@ void expect_cpu_pass_matches_brute_force(int correction) {
   b.setup(st);
   b.upload(p0);
   b.build_neighbours();
-  const std::vector<Vec3d> pos = b.pos_, pre = b.pos_pre_;
-  const std::vector<float> rho_pre = b.rho_pre_;
+  const std::vector<Vec3d> pos = b.positions(), pre = b.positions_pre();
+  const std::vector<float> rho_pre = b.densities_pre();
   const double dt = 1e-2;  // caps some shifts at 0.1 dp, not all
   cpu_shifting_pass(b, dt);
-  EXPECT_EQ(b.pos_, pos);
+  EXPECT_EQ(b.positions(), pos);
 
   const PhysicsParams& p = st.physics;
   const double h = p.h, period = t.length;
   int fluid = 0, shifted = 0, surface = 0, capped = 0;
   double worst = 0, worst_drho = 0, largest_drho = 0;
   for (size_t i = 0; i < b.size(); ++i) {
-    const Vec3d moved = b.pos_pre_[i] - pre[i];
-    const double drho = double(b.rho_pre_[i]) - double(rho_pre[i]);
-    if (b.type_[i] != uint8_t(ParticleType::Fluid)) {
+    const Vec3d moved = b.positions_pre()[i] - pre[i];
+    const double drho = double(b.densities_pre()[i]) - double(rho_pre[i]);
+    if (b.types()[i] != uint8_t(ParticleType::Fluid)) {
       EXPECT_EQ(moved, Vec3d{});
       EXPECT_EQ(drho, 0.0);
       continue;
@@ -484,24 +484,24 @@ void expect_cpu_pass_matches_brute_force(int correction) {
     ++fluid;
     Vec3d g{}, g_rho{};
     double div = 0, scale = 0;
-    const double rho_i = b.rho_[i];
+    const double rho_i = b.densities()[i];
     for (size_t j = 0; j < b.size(); ++j) {
       Vec3d dr = pos[i] - pos[j];
       dr.x -= period * std::round(dr.x / period);
       const double r = norm(dr);
       if (j == i || r >= 2 * h) continue;
-      const bool fl = b.type_[j] == uint8_t(ParticleType::Fluid);
-      const double vol = double(fl ? p.mass_fluid : p.mass_bound) / double(b.rho_[j]);
+      const bool fl = b.types()[j] == uint8_t(ParticleType::Fluid);
+      const double vol = double(fl ? p.mass_fluid : p.mass_bound) / double(b.densities()[j]);
       const double f = kernel_f_double(KernelType::Wendland, h, r);
       g += dr * (vol * f);
-      g_rho += dr * (vol * f * (double(b.rho_[j]) - rho_i));
+      g_rho += dr * (vol * f * (double(b.densities()[j]) - rho_i));
       div -= vol * f * r * r;
-      scale += vol * std::fabs(f) * r * (std::fabs(double(b.rho_[j]) - rho_i) + 2 * rho_i);
+      scale += vol * std::fabs(f) * r * (std::fabs(double(b.densities()[j]) - rho_i) + 2 * rho_i);
     }
     if (std::fabs(div - 1.5) < 1e-4) continue;
     Vec3d ref{};
     if (div >= 1.5) {
-      ref = g * (-2 * h * norm(Vec3d(b.vel_[i])) * dt * (div - 1.5) / 0.5);
+      ref = g * (-2 * h * norm(Vec3d(b.velocities()[i])) * dt * (div - 1.5) / 0.5);
       if (norm(ref) > 0.1 * t.dp) {
         ref *= 0.1 * t.dp / norm(ref);
         ++capped;

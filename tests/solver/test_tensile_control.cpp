@@ -188,21 +188,21 @@ TEST(TensileControl, CpuBackendOnAPerturbedSlab) {
     int checked = 0;
     for (size_t i = 0; i < b.size(); ++i) {
       if (tic) {
-        EXPECT_EQ(b.ace_[i].x, 0.f);
-        EXPECT_EQ(b.ace_[i].z, 0.f);
+        EXPECT_EQ(b.accelerations()[i].x, 0.f);
+        EXPECT_EQ(b.accelerations()[i].z, 0.f);
         continue;
       }
-      const Vec3d xi = b.pos_[i];
+      const Vec3d xi = b.positions()[i];
       if (xi.x < xmin + 3 * h || xi.x > xmax - 3 * h) continue;  // no periodic images in the sum
       Vec3d ref{};
       for (size_t j = 0; j < b.size(); ++j) {
         if (j == i) continue;
-        const Vec3d rij = xi - b.pos_[j];
+        const Vec3d rij = xi - b.positions()[j];
         const double r = std::sqrt(dot(rij, rij));
         if (r >= 2 * h) continue;
         ref += rij * (-m * 2 * press / (999.7 * 999.7) * wendland_f(k, r));
       }
-      const Vec3d a(b.ace_[i]);
+      const Vec3d a(b.accelerations()[i]);
       const Vec3d e = a - ref;
       worst = std::max(worst, std::sqrt(dot(e, e)));
       biggest = std::max(biggest, std::sqrt(dot(ref, ref)));

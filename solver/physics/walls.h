@@ -22,11 +22,14 @@
 // BoundModel is what the loops are compiled for (variants.h: O::bound(p)); the no-slip and
 // free-slip rows share it and differ only inside mdbc_new (MdbcNewParams::no_slip). The rules
 // below are constexpr host+device functions of BoundModel: in a fixed variant they fold to
-// constants, and none reads memory that the caller did not read before they were written.
+// constants. They read no memory but the one BoundMode byte a rule needs, and that only where the
+// model keeps BoundMode codes.
 //
-// Adding a model: a WallModel value, its row in kWallModels, and its row in the table of
-// tests/mdbc/test_walls.cpp, which checks every rule below for every (Boundary, SlipMode,
-// --boundary) on the host and, where a GPU exists, in a kernel.
+// Adding a model: a WallModel value, its row in kWallModels (and a BoundModel where its loops
+// differ), and its row in tests/solver/wall_model_table.h, the documented rows that
+// tests/solver/test_walls.cpp holds every rule below to for every (Boundary, SlipMode,
+// --boundary), on the host and through the CPU backend, and tests/gpu/ on the device and through
+// the CUDA backend.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -154,7 +157,8 @@ static_assert(wall_mass(kBoundModeOff, 1.f) == 0.f && wall_mass(kBoundModeFirstO
 // ... the same for boundary neighbour j of a loop: `boundmode` is read only where the model
 // keeps it (null or not, it is not read for DBC). The device's pair loops (cuda_interaction.cu,
 // cuda_shifting.cu) write this expression out in the form they were tuned with: through a call,
-// or in any other order, nvcc compiles those kernels to other code (more registers or spills).
+// or in any other order, nvcc compiles those tuned kernels to other code (docs/PERFORMANCE.md,
+// "The wall rules in one header").
 SPH_HD SPH_INLINE constexpr float wall_neighbour_mass(BoundModel m, const uint8_t* boundmode, size_t j,
                                                       float mass_bound) {
   return wall_has_boundmode(m) && boundmode && boundmode_is_off(boundmode[j]) ? 0.f : mass_bound;

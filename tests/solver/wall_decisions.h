@@ -10,7 +10,7 @@
 // One Symplectic step as solve runs it, downloading the particles between the passes:
 //   build, [download 0], correction (Predictor), [1], interact, predictor, [2], build, [3],
 //   correction (Corrector), [4].
-#include <cstdio>
+#include <cmath>
 #include <string>
 #include <unordered_map>
 #include <vector>

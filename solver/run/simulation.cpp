@@ -11,6 +11,7 @@
 #include "common/error.h"
 #include "common/particle_file.h"
 #include "solver/backend.h"
+#include "solver/physics/walls.h"
 #include "solver/run/integrator.h"
 #include "solver/run/motion_driver.h"
 #include "solver/run/output.h"
@@ -27,38 +28,14 @@ namespace {
 
 // ---- The wall model: (Boundary, SlipMode) and `solve --boundary` -> the solver's model.
 
-const char* name_of(BoundModel b, SlipMode s) {
-  if (b == BoundModel::DBC) return "DBC (Boundary=1)";
-  if (b == BoundModel::MdbcVelZero) return "mDBC, SlipMode=1 (vel=0)";
-  return s == SlipMode::FreeSlip ? "new mDBC, SlipMode=3 (free-slip)" : "new mDBC, SlipMode=2 (no-slip)";
-}
+const char* name_of(BoundModel b, SlipMode s) { return wall_model_row(wall_model_of(b, s)).name; }
 
-BoundModel bound_model(const Parameters& p) {
-  if (p.boundary == BoundaryMethod::DBC) return BoundModel::DBC;
-  return p.slip_mode == SlipMode::VelZero ? BoundModel::MdbcVelZero : BoundModel::MdbcNew;
-}
+BoundModel bound_model(const Parameters& p) { return wall_bound(wall_model_of(p)); }
 
-void apply_boundary_override(Parameters& p, const std::string& b) {
-  if (b.empty()) return;
-  if (b == "dbc") {
-    p.boundary = BoundaryMethod::DBC;
-  } else if (b == "mdbc") {
-    p.boundary = BoundaryMethod::MDBC;
-    p.slip_mode = SlipMode::VelZero;
-  } else if (b == "mdbc-noslip") {
-    p.boundary = BoundaryMethod::MDBC;
-    p.slip_mode = SlipMode::NoSlip;
-  } else if (b == "mdbc-freeslip") {
-    p.boundary = BoundaryMethod::MDBC;
-    p.slip_mode = SlipMode::FreeSlip;
-  } else {
-    fail("--boundary: expected dbc, mdbc, mdbc-noslip or mdbc-freeslip, got '", b, "'");
-  }
-}
+void apply_boundary_override(Parameters& p, const std::string& b) { resolve_wall_model(p, b); }
 
-// Whether the wall model corrects the boundary before the Symplectic corrector's interaction
-// too: the new mDBC does; SlipMode 1 corrects before the predictor only (DBC: never).
-bool corrects_in_corrector(BoundModel b) { return b == BoundModel::MdbcNew; }
+// Whether the wall model corrects the boundary before the Symplectic corrector's interaction too.
+bool corrects_in_corrector(BoundModel b, SlipMode s) { return wall_corrects(wall_model_of(b, s), Stage::Corrector); }
 
 // The wall model at start-up: the case's choice, the override, and how many boundary particles
 // have a normal (mDBC) or none (DBC: both kinds mix in one case).
@@ -67,7 +44,7 @@ void print_walls(const ParticleArrays& p, bool has_normals, const char* case_mod
   size_t with = 0, without = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] == uint8_t(ParticleType::Fluid)) continue;
-    const bool n = has_normals && i < p.normal.size() && norm2(p.normal[i]) > 0.f;
+    const bool n = has_normals && i < p.normal.size() && wall_has_normal(p.normal[i]);
     (n ? with : without) += 1;
   }
   std::printf("solve: walls: the case asks for %s", case_model);
@@ -287,7 +264,7 @@ class Run {
     if (!opt.quiet) print_start(opt, l, walls, backend_->name());
     backend_->upload(l.pf.particles);
     l.pf.particles = ParticleArrays{};
-    integrator_ = make_integrator(integrator_setup(l.cd, corrects_in_corrector(walls.model)), *backend_, motion_);
+    integrator_ = make_integrator(integrator_setup(l.cd, corrects_in_corrector(walls.model, l.cd.parameters.slip_mode)), *backend_, motion_);
     hooks_.flagged = [this](double at) { collect(at); };
     if (probe_log_)
       hooks_.at_start = [this](double at) {

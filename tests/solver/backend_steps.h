@@ -13,16 +13,14 @@
 #include "common/particle_file.h"
 #include "solver/backend.h"
 #include "solver/physics/timestep.h"
+#include "solver/physics/walls.h"
 #include "solver/run/integrator.h"
 #include "solver/run/motion_driver.h"
 
 namespace sph::test {
 
-// The wall model of a case, as solve resolves it (Boundary, SlipMode).
-inline BoundModel bound_model_of(const Parameters& p) {
-  if (p.boundary == BoundaryMethod::DBC) return BoundModel::DBC;
-  return p.slip_mode == SlipMode::VelZero ? BoundModel::MdbcVelZero : BoundModel::MdbcNew;
-}
+// The wall model of a case, as solve resolves it (Boundary, SlipMode; solver/physics/walls.h).
+inline BoundModel bound_model_of(const Parameters& p) { return wall_bound(wall_model_of(p)); }
 
 inline BackendSetup backend_setup_for(const CaseDescription& cd) {
   const Parameters& par = cd.parameters;
@@ -57,8 +55,7 @@ inline SteppedRun run_steps(Backend& b, const CaseDescription& cd, const Particl
   std::vector<ExcludedParticle>& ex = out.excluded;
   b.collect_excluded(ex);
   MotionDriver motion(cd);
-  // The new mDBC corrects the boundary before the corrector too; SlipMode 1 before the predictor only.
-  const bool correct_in_corrector = bound_model_of(cd.parameters) == BoundModel::MdbcNew;
+  const bool correct_in_corrector = wall_corrects(wall_model_of(cd.parameters), Stage::Corrector);
   const std::unique_ptr<Integrator> integrator = make_integrator(integrator_setup(cd, correct_in_corrector), b, motion);
   StepHooks hooks;
   hooks.flagged = [&](double) { b.collect_excluded(ex); };

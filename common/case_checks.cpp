@@ -172,7 +172,7 @@ void check_parameters(const CaseDescription& cd, Checker& k) {
   if (p.boundary == BoundaryMethod::MDBC && (p.slip_mode == SlipMode::NoSlip || p.slip_mode == SlipMode::FreeSlip) &&
       p.visco_bound_factor != 1)
     k.warning(s, "ViscoBoundFactor", text(p.visco_bound_factor),
-              "the new mDBC (Boundary = 2, SlipMode 2 or 3) expects 1 (DESIGN.md section 6)");
+              "the new mDBC (Boundary = 2, SlipMode 2 or 3) expects 1 (docs/DESIGN.md section 5.7)");
   if (p.visco_treatment == ViscoTreatment::LaminarSPS && c.dim == 2)
     k.warning(s, "ViscoTreatment", "2", "SPS turbulence is 3D only; this 2D case runs laminar viscosity alone");
 }

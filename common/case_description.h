@@ -1,7 +1,7 @@
 #pragma once
 // The resolved case: everything gencase derived and solve needs, so that the solver derives
 // nothing. Written by gencase as OUTDIR/CASE.xml (see docs/FORMATS.md), read by solve and
-// the post-processing tools. Every constant of DESIGN.md section 4 is here.
+// the post-processing tools. Every constant of docs/DESIGN.md section 2.4 is here.
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -25,7 +25,7 @@ enum class KernelType : int { CubicSpline = 1, Wendland = 2 };
 enum class ViscoTreatment : int { Artificial = 1, LaminarSPS = 2, Laminar = 3 };
 enum class DensityDiffusion : int { None = 0, Molteni = 1, Fourtakas = 2, FourtakasFull = 3 };
 
-// Physical and numerical constants (DESIGN.md section 4), all resolved to numbers.
+// Physical and numerical constants (docs/DESIGN.md section 2.4), all resolved to numbers.
 struct Constants {
   int dim = 3;                 // 2: x-z plane, y constant; 3
   double dp = 0;               // particle spacing (m)
@@ -139,7 +139,7 @@ struct CaseDescription {
 };
 
 // Derives h, B, c0, masses, eta2, dt_ini, dt_min from dp, dim, gravity and the given values
-// (DESIGN.md section 4). `fluid_zmin/zmax` are the fluid column's z range (for hswl);
+// (docs/DESIGN.md section 2.4). `fluid_zmin/zmax` are the fluid column's z range (for hswl);
 // `hswl_given`, `speedsystem_given`, `speedsound_given` are <0 when "auto".
 void derive_constants(Constants& c, Parameters& p, double fluid_height, double hswl_given,
                       double speedsystem_given, double speedsound_given);

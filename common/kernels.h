@@ -1,5 +1,5 @@
 #pragma once
-// SPH smoothing kernels (DESIGN.md section 5), shared by the solver backends and the
+// SPH smoothing kernels (docs/DESIGN.md section 3.2), shared by the solver backends and the
 // post-processing tools. q = r/h in [0, 2]; support 2h. grad W = F(r) * r_vec.
 #include "common/case_description.h"
 #include "common/hd.h"

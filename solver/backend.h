@@ -97,7 +97,7 @@ inline ProbeSample probe_sample(const ShepardValue<float>& v) {
   return {double(v.kernel_sum), v.wet, double(v.press), double(v.rho)};
 }
 
-// Per-pass wall time, for the performance breakdown (DESIGN.md section 10).
+// Per-pass wall time, for the performance breakdown (docs/DESIGN.md section 7.7).
 struct BackendTimings {
   double neighbours = 0, boundary_correction = 0, interaction = 0, integration = 0, transfer = 0;
   double shifting = 0;  // the particle-shifting pass (0 when Shifting = 0)

@@ -1,4 +1,4 @@
-# Still water in a 2D tank with a 45-degree bump (the seed talk's mDBC case).
+# Still water in a 2D tank with a 45-degree bump (the mDBC talk's still-water case, docs/DESIGN.md section 9.1).
 #   make                      gencase -> solve -> partvtk, gauges -> check
 #   make BOUNDARY=dbc         override the wall model (dbc | mdbc | mdbc-noslip | mdbc-freeslip)
 #   make DP=0.01              particle spacing (default: the case XML's definition dp, 0.02 m)

@@ -22,7 +22,7 @@ and driven by a body force; reference: examples/05_cylinder/reference_schaefer_t
   * Cd within the tolerance (default 5 %: the reference's "typical SPH results with good no-slip
     walls: Cd within 2-5 %") of 5.58;
 The new mDBC's wall shear: with SlipMode 2 (3) the solver's viscous term uses the tangential part
-t_b of the mirrored ghost velocity 2U - u_g (u_g) (DESIGN.md section 6, step 3), and `forces`
+t_b of the mirrored ghost velocity 2U - u_g (u_g) (docs/DESIGN.md section 5.7), and `forces`
 (postproc/lib/wall_force.cpp) does the same since 2026-12-13 (before, it used the wall's own
 velocity, 0, and counted the viscous drag about 2x too small). This check still computes that
 part itself, as information (a cross-check of forces), sum over fluid-wall pairs of
@@ -51,7 +51,7 @@ RE_REF = 20.0
 
 
 def wendland2d(r, h):
-    """W and F (grad W = F r_vec) of the 2D Wendland C2 kernel (DESIGN.md section 5)."""
+    """W and F (grad W = F r_vec) of the 2D Wendland C2 kernel (docs/DESIGN.md section 3.2)."""
     q = r / h
     ad = 7.0 / (4.0 * math.pi * h * h)
     inside = q < 2

@@ -3,7 +3,7 @@
 (examples/04_sloshing/reference_spheric_test10.md).
 
 Geometry as drawn: from the first snapshot (tank at rest) the fluid's extent gives the tank's
-interfaces (dp/2 outside the outermost fluid particles: the fluid/wall interface of DESIGN.md 6),
+interfaces (dp/2 outside the outermost fluid particles: the fluid/wall interface of docs/DESIGN.md section 5.1),
 the fill depth and the tank length; both are printed against the reference (93 mm, 900 mm).
 
 Sensor 1 sits on the left wall centred 93 mm above the floor and rolls with the tank, so this

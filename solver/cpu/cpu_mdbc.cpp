@@ -51,7 +51,7 @@ void CpuBackend::mdbc_pass(const MotionStep* motions, int motion_count) {
 
 void cpu_mdbc_pass(CpuBackend& b, Stage stage, const MotionStep* motions, int motion_count) {
   const PhysicsParams& p = b.setup_.physics;
-  // The original mDBC corrects before the predictor only (DESIGN.md section 6).
+  // The original mDBC corrects before the predictor only (docs/DESIGN.md section 5.10).
   if (!wall_corrects(p.bound, stage)) return;
   const bool wendland = p.kernel == KernelType::Wendland;
   if (p.dim == 2) {

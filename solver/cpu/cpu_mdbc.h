@@ -1,5 +1,5 @@
 #pragma once
-// The CPU backend's mDBC pass (DESIGN.md section 6): ghost-node sums over the cell list and
+// The CPU backend's mDBC pass (docs/DESIGN.md section 5.10): ghost-node sums over the cell list and
 // the reconstruction of solver/physics/mdbc.h for every boundary particle with a normal.
 #include <cstdint>
 

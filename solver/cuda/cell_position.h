@@ -1,5 +1,5 @@
 #pragma once
-// Positions on the device (DESIGN.md section 5: "float relative to the cell"): one float4 per
+// Positions on the device (docs/DESIGN.md section 7.3: "float relative to the cell"): one float4 per
 // particle, xyz = the position minus the origin of the particle's cell, w = the cell index
 // (30 bits) and the particle type (2 bits) as raw bits. The cell is the one the particle was
 // sorted into; until the next sort the offset may leave [0, cell size) (by the distance moved
@@ -10,7 +10,7 @@
 // (1 or 2: k * cell_size is exact) along each axis, also through a periodic wrap (the period is
 // a whole number of cells).
 // Precision: an offset below 2h carries 2^-24 * 2h of rounding, whatever the domain size; a
-// 10^5-step run at 10^4 dp is as accurate as at 10 dp (tests/gpu/test_cell_position.cpp).
+// 10^5-step run at 10^4 dp is as accurate as at 10 dp (tests/gpu/test_neighbour_walk.cpp, CellPosition.*).
 // Host-callable: the upload/download and the host tests use the same functions.
 #include <cuda_runtime.h>
 

@@ -445,7 +445,7 @@ void CudaBackend::build_neighbours() {
 }
 
 void CudaBackend::boundary_correction(Stage stage, const MotionStep* motions, int motion_count) {
-  // The original mDBC corrects before the predictor only (DESIGN.md section 6).
+  // The original mDBC corrects before the predictor only (docs/DESIGN.md section 5.10).
   if (!wall_corrects(setup_.physics.bound, stage)) return;
   time_begin(Pass::BoundaryCorrection);
   MotionBatch m;  // setup() checked that every slot fits one batch (new mDBC)

@@ -1,4 +1,4 @@
-// The mDBC boundary correction on the device (DESIGN.md section 6), as the CPU's
+// The mDBC boundary correction on the device (docs/DESIGN.md section 5.10), as the CPU's
 // cpu/cpu_mdbc.cpp: per boundary particle with a normal, ghost-node sums over the fluid
 // around x_g = x_b + 2 n_b (from the ghost's own cell, wrapped into the period) and the
 // reconstruction of solver/physics/mdbc.h, by the rules of physics/walls.h. Counts how many

@@ -2,7 +2,7 @@
 // The CUDA backend's particle arrays as the kernels see them (raw device pointers, passed by
 // value), and the host-side launchers of its kernels (implemented in the .cu files).
 //
-// Precision (DESIGN.md section 5): positions are float offsets from the origin of the
+// Precision (docs/DESIGN.md section 7.3): positions are float offsets from the origin of the
 // particle's cell, packed with the cell index and the type (solver/cuda/cell_position.h); the
 // host keeps double. The pair loop reads 16 bytes per candidate and works in float.
 #include <cuda_runtime.h>

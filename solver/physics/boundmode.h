@@ -2,7 +2,7 @@
 // Per-particle BoundMode byte (snapshot field `boundmode`): which wall treatment a boundary
 // particle received in the last boundary-correction pass. The mDBC pass (physics/mdbc.h)
 // writes the mDBC codes; DBC particles keep kBoundModeDbc. A particle marked Off takes no
-// part in the fluid's equations (mass 0 in every fluid interaction, DESIGN.md section 6).
+// part in the fluid's equations (mass 0 in every fluid interaction, docs/DESIGN.md section 5.8).
 #include <cstdint>
 
 #include "common/hd.h"

@@ -1,5 +1,5 @@
 #pragma once
-// Per-particle updates of the Symplectic and Verlet schemes (DESIGN.md section 5) and the
+// Per-particle updates of the Symplectic and Verlet schemes (docs/DESIGN.md sections 4.1-4.3) and the
 // exclusion test. The interaction stores dv/dt WITHOUT gravity; gravity is added here.
 // Position updates are returned as displacements (double) so that a backend can keep
 // positions in double or as float relative to a cell.
@@ -76,7 +76,7 @@ SPH_HD SPH_INLINE float verlet_bound_rho(float rho_n, float rho_prev, float drho
   return fmaxf(rho0, euler ? rho_n + drho * float(dt) : rho_prev + drho * float(2.0 * dt));
 }
 
-// Exclusion of fluid particles (DESIGN.md section 5). Codes stored per particle.
+// Exclusion of fluid particles (docs/DESIGN.md section 4.5). Codes stored per particle.
 inline constexpr uint8_t kExclNone = 0;
 inline constexpr uint8_t kExclOut = 1;   // left the simulation domain
 inline constexpr uint8_t kExclRho = 2;   // density outside [RhopOutMin, RhopOutMax]

@@ -1,5 +1,5 @@
 #pragma once
-// Modified dynamic boundary conditions (DESIGN.md section 6), written once for the CPU and
+// Modified dynamic boundary conditions (docs/DESIGN.md section 5), written once for the CPU and
 // CUDA backends. Per boundary particle b with a normal n_b (closest interface point - x_b):
 //   1. MdbcGhostSums<D> s;  for each fluid j with |x_g - x_j| < 2h, x_g = x_b + 2 n_b:
 //        s.add_neighbour<K>(kc, x_g - x_j, m_j, rho_j, v_j);      (or s.add(d, W, F, ...))
@@ -40,7 +40,7 @@ SPH_HD constexpr const char* mdbc_branch_name(MdbcBranch b) {
   return "?";
 }
 
-// The thresholds of DESIGN.md section 6 / the seed talk.
+// The thresholds of docs/DESIGN.md section 5.5 (the mDBC talk's checks, section 9.1).
 constexpr double kMdbcMinKernelSum = 0.1;
 constexpr double kMdbcMinDet = 1e-3;
 constexpr double kMdbcMaxCondition = 50.0;
@@ -139,7 +139,7 @@ struct MdbcGhostSolve {
 // dp = 0.01 m it is dominated by the 1/L column and dp^2 times it tends to a first-column
 // measure that is ~0 in the interior and ~0.7 at a wall; with dp = 10 m it is ~100 in the bulk.
 // So "dp^2 ||A|| ||A^-1||" is read as the condition number with lengths measured in dp, i.e.
-// cond_inf(Ahat) with L = dp, which equals the DESIGN.md expression whenever dp = 1 and is the
+// cond_inf(Ahat) with L = dp, which equals the expression of docs/DESIGN.md section 5.5 whenever dp = 1 and is the
 // same number in any unit system and for any dp. Typical values (Wendland, h = 1.3 dp, 2D):
 // full kernel 1.04, ghost 0.5 dp from a flat wall 4.4, a 90-degree corner 5.4; so 50 marks a
 // neighbourhood an order of magnitude worse than a corner (e.g. a ghost under a 2-layer film).
@@ -288,7 +288,7 @@ SPH_HD inline MdbcNewResult<T> mdbc_new(const MdbcGhostSums<D, R>& s, const Vec3
   // (x_b - x_g) . nhat = -2 |n_b|. Under still water on a floor (g . nhat = -|g|) this adds
   // +2 rho0 |g| |n_b| = rho0 |g| (z_g - z_b): hydrostatic growth with depth (the momentum
   // equation at rest in the wall frame, grad P = rho (g - a_b)). The same product with
-  // (x_g - x_b), as the seed talk's slide prints it, would subtract it.
+  // (x_g - x_b), as the mDBC talk's slide prints it (docs/DESIGN.md section 5.6), would subtract it.
   const R c02 = R(p.c0) * R(p.c0);
   const R p_g = c02 * (rho_g - R(p.rho0));
   R g_minus_a_n = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// Prescribed boundary motions (DESIGN.md section 7): displacement, velocity and acceleration
+// Prescribed boundary motions (docs/DESIGN.md section 6): displacement, velocity and acceleration
 // of one motion segment at time t, and the rigid increment a backend applies to the moving
 // particles between two times. Motions are relative: the drawn geometry is the body's
 // position at the segment's start. Plain structs (the mvrotfile table by pointer) so that the

@@ -1,5 +1,5 @@
 #pragma once
-// The pair terms of DESIGN.md section 5, written once for every backend. A backend walks the
+// The pair terms of docs/DESIGN.md section 3, written once for every backend. A backend walks the
 // neighbours j of particle i (cell list) and, for each pair within 2h, calls fluid_pair (i
 // fluid) or bound_pair (i a DBC boundary particle). Sums are gathered per particle i (each
 // pair is evaluated from both sides), which keeps the loops free of atomics and deterministic.

@@ -1,5 +1,5 @@
 #pragma once
-// Variable time step (DESIGN.md section 5), the smallest of
+// Variable time step (docs/DESIGN.md section 4.4), the smallest of
 //   force:    CFL sqrt(h/|a|max)                                       (a without gravity)
 //   acoustic: CFL h / (max(c0, 10|v|max) + h max_ij(r.v/(r^2+eta^2)))  (DualSPHysics's two)
 //   viscous:  0.125 h^2 / nu                 (laminar and laminar+SPS viscosity only)

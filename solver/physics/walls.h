@@ -213,21 +213,12 @@ SPH_HD SPH_INLINE WallCorrection<T> mdbc_correct(BoundModel m, const MdbcGhostSu
   return out;
 }
 
-// --- checks shared by solve and the backends (host) ------------------------------------------
+// --- the backends' guard (host; solve's check with the file's name is common/case_checks) -----
 
 // Refuses an mDBC model without the case's normals.
 inline void require_wall_normals(BoundModel m, bool has_normals) {
   if (wall_has_boundmode(m) && !has_normals)
     fail("mDBC (Boundary=2) needs boundary normals, and the case has none (run gencase with Boundary=2)");
-}
-
-// The warning a model has for the case's ViscoBoundFactor ("" when none): the new mDBC's
-// tangential velocity is the wall's viscous condition, so the factor should stay 1.
-inline std::string wall_visco_bound_factor_warning(BoundModel m, double visco_bound_factor) {
-  if (!wall_has_tangential(m) || visco_bound_factor == 1.0) return {};
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "ViscoBoundFactor = %g; the new mDBC expects 1", visco_bound_factor);
-  return buf;
 }
 
 }  // namespace sph

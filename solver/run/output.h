@@ -1,5 +1,5 @@
 #pragma once
-// Files a run writes into OUTDIR (DESIGN.md section 8): case.xml, Part_NNNN.bin snapshots,
+// Files a run writes into OUTDIR (docs/DESIGN.md section 8.1): case.xml, Part_NNNN.bin snapshots,
 // runlog.csv (one row per step) and excluded.csv (one row per excluded particle).
 #include <memory>
 #include <string>

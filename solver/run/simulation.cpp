@@ -35,7 +35,7 @@ BoundModel bound_model(const Parameters& p) { return wall_bound(wall_model_of(p)
 void apply_boundary_override(Parameters& p, const std::string& b) { resolve_wall_model(p, b); }
 
 // Whether the wall model corrects the boundary before the Symplectic corrector's interaction too.
-bool corrects_in_corrector(BoundModel b, SlipMode s) { return wall_corrects(wall_model_of(b, s), Stage::Corrector); }
+bool corrects_in_corrector(BoundModel b) { return wall_corrects(b, Stage::Corrector); }
 
 // The wall model at start-up: the case's choice, the override, and how many boundary particles
 // have a normal (mDBC) or none (DBC: both kinds mix in one case).
@@ -264,7 +264,7 @@ class Run {
     if (!opt.quiet) print_start(opt, l, walls, backend_->name());
     backend_->upload(l.pf.particles);
     l.pf.particles = ParticleArrays{};
-    integrator_ = make_integrator(integrator_setup(l.cd, corrects_in_corrector(walls.model, l.cd.parameters.slip_mode)), *backend_, motion_);
+    integrator_ = make_integrator(integrator_setup(l.cd, corrects_in_corrector(walls.model)), *backend_, motion_);
     hooks_.flagged = [this](double at) { collect(at); };
     if (probe_log_)
       hooks_.at_start = [this](double at) {

@@ -268,7 +268,7 @@ TEST(CaseChecks, WarningsForValuesThatRunButNotAsMeant) {
     }
     ASSERT_EQ(w.size(), 1u);
     EXPECT_EQ(w[0], "case/tank.xml: parameter ViscoBoundFactor = 0.5: the new mDBC (Boundary = 2, SlipMode 2 or 3) "
-                    "expects 1 (DESIGN.md section 6)");
+                    "expects 1 (docs/DESIGN.md section 5.7)");
   }
   w = warnings_of([](Case& x) { x.cd.parameters.visco_treatment = ViscoTreatment::LaminarSPS; });
   ASSERT_EQ(w.size(), 1u);

@@ -55,7 +55,7 @@ inline SteppedRun run_steps(Backend& b, const CaseDescription& cd, const Particl
   std::vector<ExcludedParticle>& ex = out.excluded;
   b.collect_excluded(ex);
   MotionDriver motion(cd);
-  const bool correct_in_corrector = wall_corrects(wall_model_of(cd.parameters), Stage::Corrector);
+  const bool correct_in_corrector = wall_corrects(bound_model_of(cd.parameters), Stage::Corrector);
   const std::unique_ptr<Integrator> integrator = make_integrator(integrator_setup(cd, correct_in_corrector), b, motion);
   StepHooks hooks;
   hooks.flagged = [&](double) { b.collect_excluded(ex); };

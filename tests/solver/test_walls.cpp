@@ -121,10 +121,7 @@ TEST(WallModels, RulesFollowTheDocumentedRows) {
     EXPECT_NO_THROW(require_wall_normals(m, true));
     if (d.keeps_boundmode) EXPECT_THROW(require_wall_normals(m, false), Error);
     else EXPECT_NO_THROW(require_wall_normals(m, false));
-    EXPECT_EQ(wall_visco_bound_factor_warning(m, 1.0), "");
-    EXPECT_EQ(!wall_visco_bound_factor_warning(m, 0.5).empty(), d.keeps_tangential);
   }
-  EXPECT_EQ(wall_visco_bound_factor_warning(BoundModel::MdbcNew, 0.5), "ViscoBoundFactor = 0.5; the new mDBC expects 1");
   for (Stage s : kStages) EXPECT_FALSE(wall_corrects(BoundModel::DBC, s));
 }
 

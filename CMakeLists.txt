@@ -21,7 +21,8 @@ option(SPH_BUILD_TESTS "Build the tests" ON)
 option(SPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SPH_BUILD_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
 if(SPH_BUILD_FUZZ)
-  add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link,address,undefined;-fno-omit-frame-pointer;-g>")
+  add_compile_options(
+    "$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link,address,undefined;-fno-sanitize-recover=undefined;-fno-omit-frame-pointer;-g>")
   add_link_options(-fsanitize=address,undefined)
 elseif(SPH_SANITIZE)
   # -fno-sanitize-recover: a UB report fails the test instead of printing and going on.

@@ -1,5 +1,6 @@
 #include "postproc/gauges/gauge_points.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -41,8 +42,10 @@ std::vector<Vec3d> read_points_file(const std::string& path) {
 
 std::vector<Vec3d> parse_line_points(const std::string& text) {
   auto v = parse_numbers(text, 7, "--line (x0,y0,z0,x1,y1,z1,n)");
+  // Tested before the conversion: a double beyond int's range makes the cast undefined.
+  if (!(v[6] >= 2 && v[6] <= kMaxLinePoints && v[6] == std::floor(v[6])))
+    fail("--line '", text, "': n must be an integer from 2 to ", kMaxLinePoints, ", got ", v[6]);
   const int n = int(v[6]);
-  if (n < 2 || double(n) != v[6]) fail("--line '", text, "': n must be an integer >= 2, got ", v[6]);
   const Vec3d a{v[0], v[1], v[2]}, b{v[3], v[4], v[5]};
   std::vector<Vec3d> pts;
   for (int i = 0; i < n; ++i) pts.push_back(a + (b - a) * (double(i) / double(n - 1)));

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   app.add_option("OUTDIR", o.outdir, "the solver's output folder (case.xml and Part_NNNN.bin)")->required();
   app.add_option("--points", o.points_file, "file of gauge points, one 'x,y,z' (or 'x y z') per line, '#' comments");
   app.add_option("--point", o.points, "a gauge point x,y,z (m); repeat for more")->allow_extra_args(false);
-  app.add_option("--line", o.lines, "n gauge points evenly on a segment: x0,y0,z0,x1,y1,z1,n (ends included)")->allow_extra_args(false);
+  app.add_option("--line", o.lines, "n gauge points (2 to 100000) evenly on a segment: x0,y0,z0,x1,y1,z1,n (ends included)")->allow_extra_args(false);
   app.add_option("--level", o.levels,
                  "a vertical line x,y[,zmin,zmax] (m) for the water level (default z range: the case's domain); repeat for more")
       ->allow_extra_args(false);

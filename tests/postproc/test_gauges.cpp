@@ -7,6 +7,7 @@
 
 #include "common/eos.h"
 #include "common/error.h"
+#include "postproc/gauges/gauge_points.h"
 #include "postproc/gauges/gauges.h"
 #include "postproc/lib/interpolation.h"
 #include "postproc/lib/pressure.h"
@@ -168,6 +169,25 @@ void check_linear_velocity(int dim, double dp, double L) {
   }
   std::printf("linear velocity %dD: worst error %.3g m/s at %d symmetric points; %.3g m/s at arbitrary points (|grad v| <= 0.5 1/s, dp %g)\n",
               dim, worst_sym, checked, worst_any, dp);
+}
+
+// Fuzzing regressions (scripts/fuzz; the inputs are in tests/fuzz/regressions/fuzz_point_list):
+// a --line count beyond int's range (the conversion was undefined) and one of 1.4 billion
+// points (gigabytes) are refused with the allowed range, as are fractions; the limits pass.
+TEST(GaugesLine, CountOutsideTheAllowedRangeIsRefused) {
+  for (const char* text : {"0,0,0,1,0,1,1.44444e102", "0,0,0,1,0,1,1444444444", "0,0,0,1,0,1,100001",
+                           "0,0,0,1,0,1,2.5", "0,0,0,1,0,1,1", "0,0,0,1,0,1,nan", "0,0,0,1,0,1,-inf"}) {
+    try {
+      parse_line_points(text);
+      ADD_FAILURE() << text << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("n must be an integer from 2 to 100000"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(parse_line_points("0,0,0,1,0,1,2").size(), 2u);
+  const std::vector<Vec3d> most = parse_line_points("0,0,0,1,0,1,100000");
+  ASSERT_EQ(most.size(), size_t(kMaxLinePoints));
+  EXPECT_DOUBLE_EQ(most.back().x, 1.0);
 }
 
 }  // namespace

@@ -98,6 +98,8 @@ __global__ void move_boundaries_kernel(CellGrid grid, DeviceParticles d, const i
   const Vec3f v(motion_velocity(m, x));
   const float rho = d.velrho[i].w;
   d.velrho[i] = make_float4(v.x, v.y, v.z, rho);
+  if (d.vel_visc && wall_viscous_velocity_is_own(d.boundmode, i))  // the mass in w stays
+    d.vel_visc[i] = make_float4(v.x, v.y, v.z, d.vel_visc[i].w);
 }
 
 }  // namespace

@@ -139,6 +139,13 @@ SPH_HD SPH_INLINE constexpr bool wall_uses_acceleration(BoundModel m) { return m
 // integrating it (the new mDBC). Where it does not, every boundary particle integrates.
 SPH_HD SPH_INLINE constexpr bool wall_keeps_corrected_density(BoundModel m) { return m == BoundModel::MdbcNew; }
 
+// Whether boundary particle i's velocity in the viscous term (the new mDBC's t_b array) is its own
+// velocity, which the motion sets each time it moves the particle: where no correction writes t_b
+// (no normal: BoundMode DBC). `boundmode` may be null (every particle then counts as DBC).
+SPH_HD SPH_INLINE constexpr bool wall_viscous_velocity_is_own(const uint8_t* boundmode, size_t i) {
+  return !boundmode || boundmode[i] == kBoundModeDbc;
+}
+
 // Whether boundary particle i integrates its density (continuity, kept >= rho0): DBC and the
 // original mDBC integrate every one; the new mDBC only those it left as DBC (no normal), while
 // its corrected (or switched-off) particles keep the density of the correction. `boundmode` is

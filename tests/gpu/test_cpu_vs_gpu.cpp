@@ -112,6 +112,17 @@ TEST(CpuVsGpu, Film3DPeriodicIncrementDbc) {
 TEST(CpuVsGpu, Film3DPeriodicIncrementNewMdbc) {
   expect_same_fields("film 3D, XPeriodicIncY, new mDBC", build_film_3d(3, true));
 }
+// A sliding wall: the Couette plate with the new mDBC, and the same plate without normals (DBC
+// particles in a new-mDBC run, whose viscous velocity the motion must set on both backends).
+TEST(CpuVsGpu, CouetteNewMdbcNoSlip) {
+  expect_same_fields("Couette, new mDBC no-slip", build_couette(25, SlipMode::NoSlip, 1.0, 0.5));
+}
+TEST(CpuVsGpu, CouetteMovingPlateWithoutNormalsInNewMdbcRun) {
+  BuiltCase bc = build_couette(25, SlipMode::NoSlip, 1.0, 0.5);
+  for (size_t i = 0; i < bc.particles.size(); ++i)
+    if (bc.particles.type[i] == uint8_t(ParticleType::Moving)) bc.particles.normal[i] = Vec3f{};
+  expect_same_fields("Couette, moving DBC plate in a new-mDBC run", bc);
+}
 // Moving walls (rotation) and the exclusion path (flagged on upload and by an integrator).
 TEST(CpuVsGpu, RockingTankWithExclusions) {
   expect_same_fields("rocking tank", rocking_tank_with_exclusions_case(), 3);

@@ -11,6 +11,7 @@ sph_add_test(test_solver_motion SOURCES test_motion.cpp LIBS sph_solver_testkit 
 sph_add_test(test_solver_dam_break SOURCES test_dam_break.cpp LIBS sph_solver_testkit LABELS "solver;case")
 sph_add_test(test_solver_runs SOURCES test_restart.cpp test_exclusion.cpp LIBS sph_solver_testkit LABELS "solver;unit")
 sph_add_test(test_solver_short_period SOURCES test_short_period.cpp LIBS sph_solver_testkit LABELS "solver;case")
+sph_add_test(test_solver_moving_dbc_wall SOURCES test_moving_dbc_wall.cpp LIBS sph_solver_testkit LABELS "solver;unit")
 sph_add_test(test_solver_cli SOURCES test_solve_cli.cpp LIBS sph_solver_testkit LABELS "solver;unit")
 target_compile_definitions(test_solver_cli PRIVATE SPH_SOLVE_EXE="$<TARGET_FILE:solve>")
 add_dependencies(test_solver_cli solve)

@@ -169,22 +169,12 @@ def main():
     checklib.print_table(rows, [46, 11, 13, 10, 10, 5])
 
     if a.plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(5, 3.6), dpi=90)
-        zz = np.linspace(0, d, 200)
-        for frac in (0.1, 0.25, 0.5, 1.0, None):
-            k = len(snaps) - 1 if frac is None else int(np.argmin(np.abs(times - frac * tau)))
-            zs, vs = profile(snaps[k][1], dp, z_lo)
-            line, = ax.plot(series(zz, times[k], d, U, nu) / U, zz / d, lw=1)
-            ax.plot(vs / U, (zs - z_lo) / d, "o", ms=3, color=line.get_color(), label=f"t = {times[k]:.2f} s")
-        ax.set_xlabel("vx / U")
-        ax.set_ylabel("z / d")
-        ax.set_title(f"Couette, Re = {abs(U) * d / nu:.2g}: SPH (dots) vs series (lines)", fontsize=9)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(a.plot)
+        def rows_of(fields):
+            zs, vs = profile(fields, dp, z_lo)
+            return zs - z_lo, vs
+        checklib.plot_channel_profiles(a.plot, snaps, times, tau, d, U, lambda z, t: series(z, t, d, U, nu), rows_of,
+                                       f"Couette, Re = {abs(U) * d / nu:.2g}: SPH (dots) vs series (lines)",
+                                       "vx / U", "z / d")
     return 0 if ok else 1
 
 

@@ -126,22 +126,12 @@ def main():
     checklib.print_table(rows, [40, 13, 13, 9, 11, 5])
 
     if a.plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(5, 3.6), dpi=90)
-        zz = np.linspace(0, L, 200)
-        for frac in (0.1, 0.25, 0.5, 1.0, None):
-            k = len(snaps) - 1 if frac is None else int(np.argmin(np.abs(times - frac * tau)))
-            zs, vs = profile(snaps[k][1], dp)
-            line, = ax.plot(series(zz, times[k], L, nu, F) / vmax, zz / L, lw=1)
-            ax.plot(vs / vmax, (zs - z_lo) / L, "o", ms=3, color=line.get_color(), label=f"t = {times[k]:.2f} s")
-        ax.set_xlabel("vx / vmax")
-        ax.set_ylabel("z / L")
-        ax.set_title(f"Poiseuille, Re = {vmax * L / nu:.2g}: SPH (dots) vs series (lines)", fontsize=9)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(a.plot)
+        def rows_of(fields):
+            zs, vs = profile(fields, dp)
+            return zs - z_lo, vs
+        checklib.plot_channel_profiles(a.plot, snaps, times, tau, L, vmax, lambda z, t: series(z, t, L, nu, F), rows_of,
+                                       f"Poiseuille, Re = {vmax * L / nu:.2g}: SPH (dots) vs series (lines)",
+                                       "vx / vmax", "z / L")
     return 0 if ok else 1
 
 

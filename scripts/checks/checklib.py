@@ -86,3 +86,27 @@ def print_table(rows, widths):
             write_table_csv(rows, path)
         except OSError as e:
             print(f"checklib: could not write {path}: {e}", file=sys.stderr)
+
+
+def plot_channel_profiles(path, snaps, times, tau, gap, scale, series_at, profile_of, title, xlabel, ylabel):
+    """The channel checks' figure: the row profiles (dots) at 0.1, 0.25, 0.5 and 1 decay times tau
+    and at the end, with the series (lines). series_at(z, t) gives the series' vx at heights z
+    above the lower interface; profile_of(fields) the rows' heights above it and their mean vx;
+    vx is shown divided by `scale`, z by `gap`."""
+    import numpy as np
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(5, 3.6), dpi=90)
+    zz = np.linspace(0, gap, 200)
+    for frac in (0.1, 0.25, 0.5, 1.0, None):
+        k = len(snaps) - 1 if frac is None else int(np.argmin(np.abs(times - frac * tau)))
+        zs, vs = profile_of(snaps[k][1])
+        line, = ax.plot(series_at(zz, times[k]) / scale, zz / gap, lw=1)
+        ax.plot(vs / scale, zs / gap, "o", ms=3, color=line.get_color(), label=f"t = {times[k]:.2f} s")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path)

@@ -32,13 +32,23 @@ class CellList {
       walk_seam_class<false>(xi, 0, pos, support2, fn);
       return;
     }
-    for (int k = grid_.seam_class_lo(); k <= grid_.seam_class_hi(); ++k)
+    for (int k = -1; k <= 1; ++k)  // the seam classes (cell_grid.h)
       walk_seam_class<true>(grid_.seam_query(xi, k), k, pos, support2, fn);
   }
 
   // near[c] = 1 when cell c or a cell of its stencil has flag[cell] != 0.
   void dilate(const std::vector<uint8_t>& flag, std::vector<uint8_t>& near) const;
 
+  template <class Fn>
+  static void scan(uint32_t b, uint32_t e, const Vec3d& xs, const Vec3d* pos, double support2, Fn& fn) {
+    for (uint32_t j = b; j < e; ++j) {
+      const Vec3d dr = xs - pos[j];
+      const double r2 = norm2(dr);
+      if (r2 < support2) fn(j, dr, r2);
+    }
+  }
+
+ private:
   // The stencil around q; Filtered: only the cells of seam class k along the increment axis
   // (cell_grid.h). Unfiltered, the plain walk with nothing added.
   template <bool Filtered, class Fn>
@@ -76,16 +86,6 @@ class CellList {
     }
   }
 
-  template <class Fn>
-  static void scan(uint32_t b, uint32_t e, const Vec3d& xs, const Vec3d* pos, double support2, Fn& fn) {
-    for (uint32_t j = b; j < e; ++j) {
-      const Vec3d dr = xs - pos[j];
-      const double r2 = norm2(dr);
-      if (r2 < support2) fn(j, dr, r2);
-    }
-  }
-
- private:
   CellGrid grid_;
   std::vector<uint32_t> order_;
   std::vector<uint32_t> cell_begin_;  // cell_count() + 2 entries: cells, then the flagged bucket

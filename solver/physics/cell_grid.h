@@ -103,10 +103,6 @@ struct CellGrid {
     out = n;
     return true;
   }
-
-  // Seam classes the walk runs over: {0} without increments, {-1, 0, +1} with them.
-  SPH_HD int seam_class_lo() const { return inc_axis < 0 ? 0 : -1; }
-  SPH_HD int seam_class_hi() const { return inc_axis < 0 ? 0 : 1; }
 };
 
 // support = 2h; cells of support / reach. Periodic axes must be at least one support long (then

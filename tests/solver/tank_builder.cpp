@@ -144,4 +144,15 @@ BackendSetup unit_test_setup(const CaseDescription& cd, BoundModel bound, StepAl
   return st;
 }
 
+RunOptions quiet_cpu_run(const BuiltCase& c, const std::string& dir, const std::string& name) {
+  const std::string d = scratch_dir(dir);
+  RunOptions o;
+  o.case_path = write_case(c, d + "/case", name);
+  o.out_dir = d + "/out";
+  o.device = "cpu";
+  o.quiet = true;
+  o.threads = 1;
+  return o;
+}
+
 }  // namespace sph::test

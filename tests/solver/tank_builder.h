@@ -9,6 +9,7 @@
 #include "common/case_description.h"
 #include "common/particle_file.h"
 #include "solver/backend.h"
+#include "solver/run/run_options.h"
 
 namespace sph::test {
 
@@ -50,5 +51,10 @@ std::string write_case(const BuiltCase& c, const std::string& dir, const std::st
 
 // A fresh empty directory under the test's temporary folder.
 std::string scratch_dir(const std::string& name);
+
+// The options of an in-process `solve` of `c` as the tests run it: the case written to
+// scratch_dir(dir)/case/NAME, output to scratch_dir(dir)/out, CPU, one thread (ctest runs tests
+// side by side), quiet.
+RunOptions quiet_cpu_run(const BuiltCase& c, const std::string& dir, const std::string& name);
 
 }  // namespace sph::test

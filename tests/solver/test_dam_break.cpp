@@ -58,13 +58,7 @@ TEST(DamBreak, SurgeFrontFollowsMartinMoyce) {
     cd.parameters.time_max = 3.15 / tscale;  // the last datum used is T = 3.11
     cd.parameters.time_out = 0.05 / tscale;
   });
-  const std::string dir = scratch_dir("dam_break");
-  RunOptions o;
-  o.case_path = write_case(bc, dir + "/case", "dambreak");
-  o.out_dir = dir + "/out";
-  o.device = "cpu";
-  o.quiet = true;
-  o.threads = 1;
+  RunOptions o = quiet_cpu_run(bc, "dam_break", "dambreak");
   const RunSummary sum = run_simulation(o);
   std::printf("dam break: %zu particles, %llu steps, %.1f s wall, %.3g particle-steps/s, %llu excluded\n",
               bc.particles.size(), (unsigned long long)sum.steps, sum.wall_time, sum.particle_steps_per_s,

@@ -226,13 +226,7 @@ TEST(Motion, MovingWallFollowsPistonInARun) {
   pis.wave_phase = 0;
   cd.motions = {Motion{1, {pis}}};
 
-  const std::string dir = scratch_dir("moving_wall");
-  RunOptions o;
-  o.case_path = write_case(bc, dir + "/case", "piston");
-  o.out_dir = dir + "/out";
-  o.device = "cpu";
-  o.quiet = true;
-  o.threads = 1;
+  RunOptions o = quiet_cpu_run(bc, "moving_wall", "piston");
   const RunSummary sum = run_simulation(o);
   const ParticleFile f = read_particle_file(snapshot_path(o.out_dir, sum.last_part));
   const MotionSample ref = motion_sample(MotionDriver::to_params(pis, 9.81), f.info.time);
@@ -257,13 +251,7 @@ TEST(Motion, MovingWallFollowsPistonInARun) {
 TEST(Motion, WallSlidingAlongAPeriodStaysInIt) {
   const double dp = kCouetteGap / 25, tmax = 1.25 * dp / kCouetteU;
   const BuiltCase bc = build_couette(25, SlipMode::NoSlip, tmax, tmax);
-  const std::string dir = scratch_dir("sliding_wall");
-  RunOptions o;
-  o.case_path = write_case(bc, dir + "/case", "couette");
-  o.out_dir = dir + "/out";
-  o.device = "cpu";
-  o.quiet = true;
-  o.threads = 1;
+  RunOptions o = quiet_cpu_run(bc, "sliding_wall", "couette");
   const RunSummary sum = run_simulation(o);
   const ParticleFile f = read_particle_file(snapshot_path(o.out_dir, sum.last_part));
   const double L = bc.cd.parameters.domain_max.x - bc.cd.parameters.domain_min.x, t = f.info.time;

@@ -14,21 +14,13 @@
 #include "common/error.h"
 #include "solver/cpu/cpu_backend.h"
 #include "solver/cpu/neighbour_source.h"
-#include "solver/physics/floating.h"
-#include "solver/physics/floating_contact.h"
+#include "solver/physics/floating_particle_load.h"
 
 namespace sph {
 
 namespace {
 
 constexpr size_t kLoadChunk = 2048;
-
-void add_particle_load(FloatingLoad& sum, const Vec3d& arm, const Vec3d& fluid, const Vec3d& contact) {
-  sum.force += fluid;
-  sum.torque += cross(arm, fluid);
-  sum.contact_force += contact;
-  sum.contact_torque += cross(arm, contact);
-}
 
 void add_load(FloatingLoad& sum, const FloatingLoad& l) {
   sum.force += l.force;
@@ -70,20 +62,16 @@ void CpuBackend::floating_loads(const Vec3d* centres, int count, FloatingLoad* o
       if (b < 0 || b >= count) continue;
       const NeighbourData nk = src(uint32_t(k));
       const Vec3d vk(vel_[k]);
-      const double mk = body_mass[size_t(b)];
-      FluidAccum a;
-      Vec3d fc{};
+      ParticleLoadGather g;
       cells_.for_each_neighbour(pos_[k], pos_.data(), support2, [&](uint32_t j, const Vec3d& dr, double r2) {
-        if (type_[j] == fluid) {
-          fluid_pair<O>(p, src.self(j), nk, Vec3f(-dr), float(r2), a);  // dr = x_k - x_j
-          return;
-        }
-        const int bj = type_[j] == uint8_t(ParticleType::Moving) ? floating_body(j) : -1;
-        if (!contact_partner(b, bj)) return;
-        const double mass = contact_pair_mass(mk, bj >= 0 ? body_mass[size_t(bj)] : 0.0);
-        fc += contact_pair_force(contact, mass, dr, r2, vk - Vec3d(vel_[j]));
+        if (type_[j] == fluid)
+          g.fluid_neighbour<O>(p, src.self(j), nk, Vec3f(dr), float(r2));
+        else
+          g.boundary_neighbour(contact, body_mass.data(), b,
+                               type_[j] == uint8_t(ParticleType::Moving) ? floating_body(j) : -1, dr, r2,
+                               vk - Vec3d(vel_[j]));
       });
-      add_particle_load(sums[b], pos_[k] - centres[b], floating_particle_force(p, a), fc);
+      add_load(sums[b], g.load(p, pos_[k] - centres[b]));
     }
   }
   for (int b = 0; b < count; ++b) out[b] = FloatingLoad{};

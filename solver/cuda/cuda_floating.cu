@@ -5,7 +5,7 @@
 #include "common/error.h"
 #include "solver/cuda/neighbour_data.cuh"
 #include "solver/cuda/neighbour_walk.cuh"
-#include "solver/physics/floating_contact.h"
+#include "solver/physics/floating_particle_load.h"
 
 namespace sph {
 
@@ -40,31 +40,21 @@ __global__ void particle_loads_kernel(InteractionArgs a, const uint32_t* list, u
   const NeighbourData nk = neighbour_data<O>(p, d, k, false, false);
   const uint8_t fluid = uint8_t(ParticleType::Fluid), moving = uint8_t(ParticleType::Moving);
   const ContactParams contact = floating_contact_params(p);
-  const double mass_k = tables.particle_mass[body];
   const Vec3d vk(nk.vel);
-  FluidAccum acc;
-  Vec3d fc{};
+  ParticleLoadGather g;
   for_each_neighbour(
       a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qk)), offset_of(qk),
       walk_support2<float>(p), [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
         const uint8_t type_j = type_of(q);
         if (type_j == fluid) {
-          fluid_pair<O>(p, fluid_self_data<O>(p, d, j, d.velrho[j]), nk, -dr, r2, acc);  // dr = x_k - x_j
+          g.fluid_neighbour<O>(p, fluid_self_data<O>(p, d, j, d.velrho[j]), nk, dr, r2);
           return;
         }
-        const int bj = type_j == moving ? body_of(tables, d.mk[j]) : -1;
-        if (!contact_partner(body, bj)) return;
         const float4 vj = d.velrho[j];
-        const Vec3d drd(dr);
-        fc += contact_pair_force(contact, contact_pair_mass(mass_k, bj >= 0 ? tables.particle_mass[bj] : 0.0), drd,
-                                 norm2(drd), vk - Vec3d(Vec3f(vj.x, vj.y, vj.z)));
+        g.boundary_neighbour(contact, tables.particle_mass, body, type_j == moving ? body_of(tables, d.mk[j]) : -1,
+                             Vec3d(dr), norm2(Vec3d(dr)), vk - Vec3d(Vec3f(vj.x, vj.y, vj.z)));
       });
-  const Vec3d arm = absolute_position(a.grid, qk) - centres[body];
-  FloatingLoad l;
-  l.force = floating_particle_force(p, acc);
-  l.torque = cross(arm, l.force);
-  l.contact_force = fc;
-  l.contact_torque = cross(arm, fc);
+  const FloatingLoad l = g.load(p, absolute_position(a.grid, qk) - centres[body]);
   out[t] = l;
 }
 

@@ -80,9 +80,11 @@ Settled settle(const Case& c, const std::string& boundary, double tmax, double w
 // At dp = 0.01 (H/dp = 10; a minute on one thread) the box floats high by less than one particle
 // spacing, the resolution at which the wall model places a surface. Measured (draft error, in % of
 // the draft and in dp): DBC -24.5 % (-0.73 dp) at dp 0.02, -10.4 % (-0.57 dp) at 0.01, -5.9 %
-// (-0.62 dp) at 0.005: an offset of about 0.6 dp, first order in dp, so 2 % needs H/dp ~ 30 with DBC;
-// the new mDBC -13.8 % (-0.76 dp, the box rocking) at 0.01 and -1.6 % at 0.005 (within 2 %; 14 min
-// on one thread), and at dp 0.02 (H/dp = 5) it capsizes.
+// (-0.62 dp) at 0.005: an offset of about 0.6 dp, first order in dp (the draft is H/2, so 2 % needs
+// H/dp of 60-70 with DBC); the new mDBC -13.8 % (-0.76 dp, the box rocking) at 0.01 and -1.6 % at
+// 0.005 (within 2 %; 14 min on one thread), and at dp 0.02 (H/dp = 5) it capsizes. On the GPU, to 4 s
+// (examples/08_floating_box/README.md): DBC -5.0 % at 0.005 and -3.6 % at 0.0025, the new mDBC -1.6 %
+// and -1.3 %.
 class ArchimedesDraft : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ArchimedesDraft, BoxSettlesAtTheDraftOfArchimedesWithinOneDp) {

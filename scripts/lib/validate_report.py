@@ -517,7 +517,18 @@ def dambreak_whole_section():
     return out + recorded_lines("dambreak3d_whole_dp*.md", "No run recorded yet.")
 
 
-RECORDED_SECTIONS = {"## Long run": long_run_section, "## The whole dam break (06, to 6 s)": dambreak_whole_section}
+def floating_gpu_section():
+    """'## Floating bodies on the GPU': examples/08 and 09 at the spacings the CPU sets do not reach, each
+    recorded run (docs/validation/floating_gpu_*.md, written from the runs' check tables by hand)."""
+    out = ["## Floating bodies on the GPU (08, 09)", "",
+           "examples/08_floating_box and 09_floating_waves at finer spacings than the quick set's, solved on the "
+           "GPU machine and checked here (`scripts/checks/check_floating_box.py`, `check_floating_waves.py`); "
+           "the rows, tolerances and sources are in each example's README.", ""]
+    return out + recorded_lines("floating_gpu_*.md", "No run recorded yet.")
+
+
+RECORDED_SECTIONS = {"## Long run": long_run_section, "## The whole dam break (06, to 6 s)": dambreak_whole_section,
+                     "## Floating bodies on the GPU (08, 09)": floating_gpu_section}
 
 
 def splice_recorded(report):
@@ -677,7 +688,7 @@ def build(sources, report, readme=True):
         lines += [f"### Headline ({sid})", ""] + headline_table(entry) + [""]
         for case in sorted(entry["info"]["cases"]):
             lines += case_section(entry, case, figdir, report_dir, can_plot)
-    lines += long_run_section() + dambreak_whole_section() + running_section() + ci_section()
+    lines += long_run_section() + dambreak_whole_section() + floating_gpu_section() + running_section() + ci_section()
     tmp = report + f".tmp{os.getpid()}"
     with open(tmp, "w") as f:
         f.write("\n".join(lines))
@@ -697,8 +708,9 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "VALIDATION.md"))
     ap.add_argument("--no-readme", action="store_true")
     ap.add_argument("--splice-recorded", dest="splice_recorded", action="store_true",
-                    help="only rewrite the report's recorded sections ('Long run', 'The whole dam break') from "
-                         "docs/validation/long_run_dp*.md and dambreak3d_whole_dp*.md")
+                    help="only rewrite the report's recorded sections ('Long run', 'The whole dam break', 'Floating "
+                         "bodies on the GPU') from docs/validation/long_run_dp*.md, dambreak3d_whole_dp*.md and "
+                         "floating_gpu_*.md")
     a = ap.parse_args()
     if a.splice_recorded:
         return splice_recorded(a.out)

@@ -56,6 +56,12 @@
 
 namespace sph {
 
+// Neighbour lists kept over several steps (the CUDA backend, docs/DESIGN.md section 4.6): Auto
+// where they apply and fit in memory, On (refused where they do not), Off (the cell walk).
+enum class NeighbourListMode { Auto, On, Off };
+// The lists' default skin, as a fraction of 2h (docs/PERFORMANCE.md, v15: the entries it costs).
+inline constexpr double kDefaultListSkin = 0.15;
+
 // Fixed set-up of a run, given once before upload().
 struct BackendSetup {
   PhysicsParams physics;
@@ -71,6 +77,20 @@ struct BackendSetup {
   // physics/floating_contact.h).
   std::vector<double> floating_particle_mass;
   int threads = 0;  // cpu: OpenMP threads (0: default)
+  // gpu: per-particle neighbour lists of radius 2h + list_skin * 2h, rebuilt when the particles'
+  // displacement since the last build may exceed half the skin (the cpu backend ignores them).
+  NeighbourListMode neighbour_list = NeighbourListMode::Auto;
+  double list_skin = kDefaultListSkin;
+};
+
+// What a backend's neighbour lists did over a run (solve's summary); used = false: none kept.
+struct NeighbourListStats {
+  bool used = false;
+  uint64_t rebuilds = 0, steps = 0;  // steps: build_neighbours() calls
+  double mean_entries = 0;           // per particle, averaged over the rebuilds
+  uint32_t max_entries = 0;          // the most entries of a particle at any rebuild
+  size_t bytes = 0;                  // device memory the lists hold now
+  size_t particles = 0;
 };
 
 // What every backend refuses in setup() (gencase and solve check the case first,
@@ -148,6 +168,16 @@ class Backend {
   // particles the predictor flagged for exclusion take part as neighbours for that one stage
   // (integration skips them; the next build moves them out).
   virtual void refresh_neighbours() { build_neighbours(); }
+  // Neighbour lists with a skin (cuda/, BackendSetup::neighbour_list): build_neighbours() sorts and
+  // rebuilds them only when 2 x a bound on any particle's displacement since the last build
+  // (sum over the steps of (v_max + a_max dt) dt, v_max over all particles) may exceed the skin,
+  // or after particles were flagged, sorted out or uploaded; in between it does nothing and the
+  // interaction reads the lists, so it misses no pair within 2h. Everything else that walks
+  // cells (the mDBC ghost nodes, probes, floating loads, shifting, SPS) walks the cell list of
+  // the last sort: a pair it misses lies within that bound (at most half the skin) of 2h, like
+  // refresh_neighbours' pairs above; particles flagged since the sort stay there as
+  // neighbours (the integration skips them) until the next build, one step later.
+  virtual NeighbourListStats neighbour_list_stats() const { return {}; }
   // mDBC hook: ghost-node sums -> boundary density, boundmode, tangential velocity. `motions`
   // are the kinematics at the current time (wall acceleration for pressure cloning).
   virtual void boundary_correction(Stage stage, const MotionStep* motions, int motion_count) = 0;

@@ -77,6 +77,16 @@ int main(int argc, char** argv) {
                  "non-finite value, density "
                  "out of RhopOut for a growing share of the fluid, or kinetic energy beyond a closed run's budget "
                  "stops the run (exit 4) with the offending particles and OUTDIR/health_step_NNNNNNNN.vtk");
+  app.add_option("--neighbour-list", opt.neighbour_list,
+                 "GPU: per-particle neighbour lists of radius 2h + skin, kept over several steps and rebuilt when "
+                 "the particles' displacement since the last build may exceed half the skin: auto (default: where "
+                 "they apply and fit in GPU memory; not with periodic increments), on (refused where not), off (walk "
+                 "the cells every step); the CPU backend ignores it")
+      ->check(CLI::IsMember({"auto", "on", "off"}));
+  std::string list_skin;
+  app.add_option("--list-skin", list_skin,
+                 "the neighbour lists' skin as a fraction of 2h (default 0.15; at most 0.5 in 3D, 1 in 2D: one "
+                 "cell): a wider skin rebuilds less often and holds more entries per particle");
   app.add_flag("--quiet", opt.quiet, "no progress line or summary");
   try {
     app.parse(argc, argv);
@@ -88,6 +98,7 @@ int main(int argc, char** argv) {
     // Their ranges are checked by run_simulation, for every caller.
     opt.probe_every = sph::parse_int(probe_every, "--probe-every (a whole number of steps >= 1)");
     opt.probe_dry = sph::parse_double(probe_dry, "--probe-dry (a kernel sum >= 0)");
+    if (!list_skin.empty()) opt.list_skin = sph::parse_double(list_skin, "--list-skin (a fraction of 2h in (0, 1])");
     if (health_every != "auto") {
       opt.health_every = sph::parse_int(health_every, "--health-every (a whole number of steps >= 1, or auto)");
       if (opt.health_every < 1) sph::fail("--health-every: expected a whole number of steps >= 1 or auto, got ", health_every);

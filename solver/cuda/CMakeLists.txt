@@ -8,6 +8,7 @@ add_library(sph_solver_cuda STATIC
   cuda_integrate.cu
   cuda_interaction.cu
   cuda_mdbc.cu
+  cuda_neighbour_list.cu
   cuda_neighbours.cu
   cuda_probe.cu
   cuda_shifting.cu)

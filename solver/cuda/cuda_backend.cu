@@ -7,11 +7,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <string>
 
 #include "common/eos.h"
 #include "common/error.h"
 #include "solver/cuda/cuda_shifting.h"
+#include "solver/cuda/neighbour_list.cuh"
 #include "solver/physics/walls.h"
 
 namespace sph {
@@ -53,10 +56,13 @@ std::vector<T> download_range(const DeviceBlock& b, size_t first, size_t count, 
 // What upload() allocates on the device for n particles, in bytes (the list follows its
 // allocations; keep them together): per particle id 4, mk 2, type 1, excl 1, pos, velrho,
 // pos_pre, velrho_pre, acedrho 16 each, order 4; boundmode 1 and vel_visc 16 where the wall
-// model has them, tau where SPS runs; per boundary particle with a normal its normal and its
+// model has them, tau where SPS runs, the neighbour lists' counts 4 where they are on (the lists
+// themselves are sized at their first build); per boundary particle with a normal its normal and its
 // bound_list slot; and CUB's sort storage (`sort_bytes`, queried before).
-size_t upload_bytes(size_t n, size_t with_normals, bool boundmode, bool vel_visc, bool sps, size_t sort_bytes) {
+size_t upload_bytes(size_t n, size_t with_normals, bool boundmode, bool vel_visc, bool sps, bool list_counts,
+                    size_t sort_bytes) {
   size_t per = 4 + 2 + 1 + 1 + 5 * sizeof(float4) + 4;
+  if (list_counts) per += 4;
   if (boundmode) per += 1;
   if (vel_visc) per += sizeof(float4);
   if (sps) per += sizeof(Sym3f);
@@ -202,6 +208,7 @@ CudaBackend::CudaBackend() {
   cuda_check(cudaMallocHost(&host_scalars_, sizeof(DeviceScalars)), "cudaMallocHost");
   cuda_check(cudaMallocHost(&host_health_, sizeof(HealthSums)), "cudaMallocHost");
   cuda_check(cudaMallocHost(&host_counts_, kBoundModeCount * sizeof(uint32_t)), "cudaMallocHost");
+  cuda_check(cudaMallocHost(&host_list_totals_, sizeof(ListTotals)), "cudaMallocHost");
   std::fill(host_counts_, host_counts_ + kBoundModeCount, 0u);
   cuda_check(cudaEventCreateWithFlags(&counts_ready_, cudaEventDisableTiming), "cudaEventCreate");
   cuda_check(cudaEventCreateWithFlags(&download_done_, cudaEventDisableTiming), "cudaEventCreate");
@@ -213,6 +220,7 @@ CudaBackend::CudaBackend() {
   pending_.reserve(kEventPool / 2);
   scalars_.allocate(sizeof(DeviceScalars));
   health_.allocate(sizeof(HealthSums));
+  list_totals_.allocate(sizeof(ListTotals));
 }
 
 CudaBackend::~CudaBackend() {
@@ -225,6 +233,7 @@ CudaBackend::~CudaBackend() {
   if (host_scalars_) cudaFreeHost(host_scalars_);
   if (host_health_) cudaFreeHost(host_health_);
   if (host_counts_) cudaFreeHost(host_counts_);
+  if (host_list_totals_) cudaFreeHost(host_list_totals_);
   if (counts_ready_) cudaEventDestroy(counts_ready_);
   if (download_done_) cudaEventDestroy(download_done_);
   if (stream_) cudaStreamDestroy(stream_);
@@ -241,6 +250,15 @@ void CudaBackend::setup(const BackendSetup& s) {
          motion_slots, " (use --device cpu)");
   reset_fluid_body_forces(p);
   grid_ = backend_cell_grid(p, gpu_cell_reach(p.dim));
+  list_allowed_ = list_on_ = list_valid_ = false;
+  if (s.neighbour_list != NeighbourListMode::Off) {
+    const double support = 2.0 * double(p.h);
+    skin_ = s.list_skin * support;
+    list_grid_ = list_build_grid(grid_);
+    list_support2_ = float((support + skin_) * (support + skin_));
+    list_allowed_ = true;
+    if (const char* why = list_grid_refusal(grid_, support, skin_)) refuse_lists(why);
+  }
   const uint64_t nc = uint64_t(grid_.nc[0]) * grid_.nc[1] * grid_.nc[2];
   if (nc >= (uint64_t(1) << kCellIndexBits))
     fail("the simulation domain has ", nc, " cells of ", 2.0 / grid_.reach, "h; the GPU backend takes at most 2^",
@@ -295,6 +313,7 @@ IntegrationArgs CudaBackend::integration_args() const {
   a.grid = grid_;
   a.limits = setup_.exclusion;
   a.d = view();
+  a.scalars = scalars_.as<DeviceScalars>();
   return a;
 }
 
@@ -315,11 +334,12 @@ void CudaBackend::check_upload_memory(const ParticleArrays& p) const {
   const BoundModel model = setup_.physics.bound;
   const size_t sort = std::max(sort_storage_bytes(uint32_t(n), cell_bits_, stream_), sort_storage_bytes(uint32_t(n), 1, stream_));
   const size_t need = upload_bytes(n, bound, wall_has_boundmode(model), wall_has_tangential(model),
-                                   setup_.physics.sps, sort) +
+                                   setup_.physics.sps, list_on_, sort) +
                       floating_.upload_bytes(p);
   size_t held = floating_.device_bytes();
   for (const DeviceBlock* d : {&id_, &mk_, &type_, &excl_, &pos_, &velrho_, &pos_pre_, &velrho_pre_, &acedrho_,
-                               &normal_, &tau_, &order_, &sort_temp_, &boundmode_, &vel_visc_, &bound_list_})
+                               &normal_, &tau_, &order_, &sort_temp_, &boundmode_, &vel_visc_, &bound_list_, &list_,
+                               &list_count_})
     held += d->bytes();
   char what[160];
   std::snprintf(what, sizeof what, "%zu particles at %.0f bytes each, with the sort's storage", n,
@@ -334,6 +354,18 @@ void CudaBackend::upload(const ParticleArrays& p) {
     fail("the GPU backend holds at most 2^", kCellIndexBits, " - 1 particles, the case has ", n);
   n_ = uint32_t(n);
   corrector_stage_next_ = false;
+  list_on_ = list_allowed_;
+  list_valid_ = false;
+  drift_bound_ = last_increment_ = speed_all_ = max_ace_ = 0;
+  if (list_on_ && n >= kListMaxParticles) {
+    refuse_lists("the case has " + std::to_string(n) + " particles, the lists index at most 2^" +
+                 std::to_string(kListIndexBits) + " - 1");
+    list_on_ = false;
+  }
+  if (!list_on_) {
+    list_.release();
+    list_count_.release();
+  }
   check_upload_memory(p);
   std::vector<float4> pos(n), vr(n), vr_pre(n);
   const bool has_prev = p.vel_prev.size() == n && p.rho_prev.size() == n;
@@ -392,6 +424,8 @@ void CudaBackend::upload(const ParticleArrays& p) {
     tau_.release();
   }
   order_.allocate(n * 4);
+  if (list_on_) list_count_.allocate(n * 4);
+  cuda_check(cudaMemset(scalars_.as<void>(), 0, sizeof(DeviceScalars)), "cudaMemset");
   size_t bytes_cells = 0, bytes_flags = 0;
   for (int pass = 0; pass < 2; ++pass) {
     size_t& bytes = pass == 0 ? bytes_cells : bytes_flags;
@@ -461,6 +495,7 @@ void CudaBackend::download(ParticleArrays& p) {
 
 void CudaBackend::sort_and_permute(int end_bit, bool with_cell_starts) {
   flagged_at_tail_ = false;
+  list_valid_ = false;  // the entries' indices are of the old order
   uint32_t* k = sort_keys();
   launch_iota(k + 2 * size_t(n_), n_, stream_);
   cub::DoubleBuffer<uint32_t> keys(k, k + n_), values(k + 2 * size_t(n_), k + 3 * size_t(n_));
@@ -503,13 +538,97 @@ void CudaBackend::permute_via_scratch(DeviceBlock& a, size_t elem) {
 }
 
 void CudaBackend::build_neighbours() {
+  if (list_on_) ++list_stats_.steps;
+  if (lists_current()) return;  // no sort: the particles keep their indices and their cells
   time_begin(Pass::Neighbours);
   launch_cell_keys(grid_, view(), sort_keys(), stream_);
   sort_and_permute(cell_bits_, true);
   cuda_check(cudaMemsetAsync(cell_has_fluid_.as<void>(), 0, cell_has_fluid_.bytes(), stream_), "cudaMemsetAsync");
   launch_cell_fluid_flags(view(), cell_start_.as<uint32_t>(), uint32_t(grid_.cell_count()),
                           cell_has_fluid_.as<uint8_t>(), stream_);
+  if (list_on_) build_lists();
   time_end();
+}
+
+// Two particles approach each other by at most twice the bound; the look-ahead of half the last
+// step covers the Symplectic corrector's interaction, half a step on.
+bool CudaBackend::lists_current() const {
+  return list_on_ && list_valid_ && 2.0 * (drift_bound_ + 0.5 * last_increment_) <= skin_;
+}
+
+void CudaBackend::refuse_lists(const std::string& why) {
+  if (setup_.neighbour_list == NeighbourListMode::On) fail("--neighbour-list on: not available here: ", why);
+  std::fprintf(stderr, "solve: neighbour lists off (%s): the interaction walks the cells\n", why.c_str());
+  list_on_ = list_allowed_ = false;
+}
+
+void CudaBackend::build_lists() {
+  ListBuildArgs b;
+  b.build = list_grid_;
+  b.cell_start = cell_start_.as<uint32_t>();
+  b.cell_has_fluid = cell_has_fluid_.as<uint8_t>();
+  b.pos = pos_.as<float4>();
+  b.n = n_;
+  b.support2 = list_support2_;
+  b.count = list_count_.as<uint32_t>();
+  b.totals = list_totals_.as<ListTotals>();
+  cuda_check(cudaMemsetAsync(b.totals, 0, sizeof(ListTotals), stream_), "cudaMemsetAsync");
+  launch_list_count(b, stream_);
+  cuda_check(cudaMemcpyAsync(host_list_totals_, b.totals, sizeof(ListTotals), cudaMemcpyDeviceToHost, stream_),
+             "cudaMemcpyAsync");
+  cuda_check(cudaStreamSynchronize(stream_), "neighbour list count");  // the one sync of a rebuild
+  const ListTotals t = *host_list_totals_;
+  const size_t stride = (size_t(n_) + 31) / 32 * 32;
+  const size_t need = size_t(t.max_count) * stride * sizeof(uint32_t);
+  if (need > list_.bytes()) {
+    // Room for a fifth more entries, so that a slowly growing maximum does not reallocate at
+    // every rebuild; where that does not fit, what this build needs.
+    size_t free_bytes = 0, total = 0;
+    cuda_check(cudaMemGetInfo(&free_bytes, &total), "cudaMemGetInfo");
+    const size_t room = free_bytes + list_.bytes();
+    const size_t want = need + need / 5;
+    if (need > room) {
+      char why[200];
+      std::snprintf(why, sizeof why, "the lists need %.0f MB (%u entries a particle), the card has %.0f MB free",
+                    double(need) / 1e6, t.max_count, double(room) / 1e6);
+      list_.release();
+      list_count_.release();
+      refuse_lists(why);
+      return;
+    }
+    list_.release();
+    list_.allocate(want <= room ? want : need);
+  }
+  b.list = list_.as<uint32_t>();
+  b.stride = uint32_t(stride);
+  launch_list_fill(b, stream_);
+  list_stride_ = uint32_t(stride);
+  list_valid_ = true;
+  drift_bound_ = last_increment_ = 0;
+  const uint32_t active = n_;  // after the sort the flagged are few: the mean over all held
+  ++list_stats_.rebuilds;
+  list_entry_means_ += active ? double(t.entries) / double(active) : 0.0;
+  list_stats_.max_entries = std::max(list_stats_.max_entries, t.max_count);
+}
+
+void CudaBackend::add_drift(double dt) {
+  if (!list_on_) return;
+  // The fluid's largest acceleration with the body forces (gravity, accinputs) added back.
+  double body = norm(Vec3d(body_forces_.gravity));
+  for (int k = 0; k < body_forces_.count; ++k) body = std::max(body, norm(Vec3d(body_forces_.accel[k])));
+  double inc = (speed_all_ + (max_ace_ + body) * dt) * dt;
+  if (setup_.physics.shifting.mode != ShiftMode::None) inc += double(setup_.physics.shifting.max_dist);
+  drift_bound_ += inc;
+  last_increment_ = inc;
+}
+
+NeighbourListStats CudaBackend::neighbour_list_stats() const {
+  NeighbourListStats s = list_stats_;
+  s.used = list_stats_.rebuilds > 0;
+  s.mean_entries = s.rebuilds ? list_entry_means_ / double(s.rebuilds) : 0.0;
+  s.bytes = list_.bytes() + list_count_.bytes();
+  s.particles = n_;
+  return s;
 }
 
 // Positions stay relative to their sorted cell through the integration (cuda_integrate.cu), so the
@@ -549,10 +668,15 @@ bool CudaBackend::boundmode_counts(uint64_t (&counts)[kBoundModeCount]) const {
 InteractionResult CudaBackend::interact() {
   time_begin(Pass::Interaction);
   DeviceScalars* dev = scalars_.as<DeviceScalars>();
-  cuda_check(cudaMemsetAsync(dev, 0, sizeof(DeviceScalars), stream_), "cudaMemsetAsync");
+  cuda_check(cudaMemsetAsync(dev, 0, kStageScalarBytes, stream_), "cudaMemsetAsync");
   InteractionArgs a = walk_args();
   a.dt_all_particles = setup_.dt_all_particles;
   a.out = dev;
+  if (list_on_ && list_valid_) {
+    a.list = list_.as<uint32_t>();
+    a.list_count = list_count_.as<uint32_t>();
+    a.list_stride = list_stride_;
+  }
   launch_interaction(variant_, a, stream_);
   time_end();
   if (corrector_stage_next_) {
@@ -576,6 +700,13 @@ InteractionResult CudaBackend::interact() {
   r.flagged = n_ > 0 ? n_ - s.active : 0;
   active_ = n_ > 0 ? s.active : 0;
   flagged_at_tail_ = true;
+  // The lists' inputs; particles flagged since the last sort are dropped by the next build.
+  speed_all_ = std::sqrt(double(float_of(s.max_speed2_all)));
+  max_ace_ = r.reductions.max_ace;
+  if (s.newly_flagged) list_valid_ = false;
+  cuda_check(cudaMemsetAsync(reinterpret_cast<char*>(dev) + kStageScalarBytes, 0,
+                             sizeof(DeviceScalars) - kStageScalarBytes, stream_),
+             "cudaMemsetAsync");
   return r;
 }
 
@@ -621,6 +752,7 @@ void CudaBackend::move_boundaries(const MotionStep* motions, int motion_count) {
 void CudaBackend::symplectic_predictor(double dt, const MotionStep* motions, int motion_count) {
   flagged_at_tail_ = false;
   time_begin(Pass::Integration);
+  add_drift(dt);
   launch_symplectic_predictor(integration_args(), dt, stream_);
   move_boundaries(motions, motion_count);
   time_end();
@@ -643,6 +775,7 @@ void CudaBackend::symplectic_corrector(double dt, const MotionStep* motions, int
 void CudaBackend::verlet_update(double dt, bool euler, const MotionStep* motions, int motion_count) {
   flagged_at_tail_ = false;
   time_begin(Pass::Integration);
+  add_drift(dt);
   launch_verlet(integration_args(), dt, euler, stream_);
   move_boundaries(motions, motion_count);
   time_end();
@@ -658,7 +791,7 @@ uint64_t CudaBackend::collect_excluded(std::vector<ExcludedParticle>& out) {
   } else {
     // Anywhere else acedrho is dead, so its block may hold the partition's keys.
     DeviceScalars* dev = scalars_.as<DeviceScalars>();
-    cuda_check(cudaMemsetAsync(dev, 0, sizeof(DeviceScalars), stream_), "cudaMemsetAsync");
+    cuda_check(cudaMemsetAsync(dev, 0, kStageScalarBytes, stream_), "cudaMemsetAsync");
     launch_exclusion_keys(view(), sort_keys(), dev, stream_);
     cuda_check(cudaMemcpyAsync(host_scalars_, dev, sizeof(DeviceScalars), cudaMemcpyDeviceToHost, stream_),
                "cudaMemcpyAsync");
@@ -747,7 +880,7 @@ size_t CudaBackend::device_bytes() const {
   size_t b = 0;
   for (const DeviceBlock* d : {&id_, &mk_, &type_, &excl_, &pos_, &velrho_, &pos_pre_, &velrho_pre_, &acedrho_,
                                &normal_, &tau_, &order_, &sort_temp_, &cell_start_, &cell_has_fluid_, &motion_of_mk_, &scalars_, &health_,
-                               &boundmode_, &vel_visc_, &mdbc_counts_, &bound_list_})
+                               &boundmode_, &vel_visc_, &mdbc_counts_, &bound_list_, &list_, &list_count_, &list_totals_})
     b += d->bytes();
   return b + floating_.device_bytes();
 }

@@ -10,6 +10,7 @@
 // interaction, or collected by the next snapshot, half a step later than on the CPU.
 #include <cuda_runtime.h>
 
+#include <string>
 #include <vector>
 
 #include "solver/backend.h"
@@ -57,6 +58,8 @@ class CudaBackend final : public Backend {
   // mDBC: counted by the correction pass on the device; reading them costs one small sync.
   bool boundmode_counts(uint64_t (&counts)[kBoundModeCount]) const override;
 
+  NeighbourListStats neighbour_list_stats() const override;
+
   // Device memory held, in bytes (for the benchmark's bytes per particle).
   size_t device_bytes() const;
 
@@ -88,6 +91,11 @@ class CudaBackend final : public Backend {
   uint32_t* sort_keys() const { return acedrho_.as<uint32_t>(); }
   void permute_via_scratch(DeviceBlock& a, size_t elem);
   void move_boundaries(const MotionStep* motions, int motion_count);
+  // Neighbour lists (neighbour_list.cuh): a refusal turns them off (auto, with one line) or fails (on).
+  void refuse_lists(const std::string& why);
+  bool lists_current() const;  // the lists can serve this step's interactions without a rebuild
+  void build_lists();          // after a sort: count, size (one sync), fill
+  void add_drift(double dt);   // the displacement bound of one step of dt
 
   BackendSetup setup_;
   CellGrid grid_;
@@ -127,6 +135,21 @@ class CudaBackend final : public Backend {
   // anything that may flag or move particles.
   bool flagged_at_tail_ = false;
   uint32_t active_ = 0;
+
+  // Neighbour lists: allowed by setup() (mode, grid, skin), on for this upload (the particle
+  // count fits; off again when memory does not), valid while no sort reordered the particles.
+  bool list_allowed_ = false, list_on_ = false, list_valid_ = false;
+  CellGrid list_grid_;        // the grid with the stencil one cell wider
+  float list_support2_ = 0;   // (2h + skin)^2
+  double skin_ = 0;           // m
+  // The bound on any particle's displacement since the last rebuild, and its last step's share.
+  double drift_bound_ = 0, last_increment_ = 0;
+  double speed_all_ = 0, max_ace_ = 0;  // the last synced interaction's (all particles' speed)
+  uint32_t list_stride_ = 0;
+  DeviceBlock list_, list_count_, list_totals_;
+  ListTotals* host_list_totals_ = nullptr;  // pinned
+  NeighbourListStats list_stats_;
+  double list_entry_means_ = 0;  // summed over the rebuilds
 
   std::vector<PendingTiming> pending_;
   std::vector<cudaEvent_t> free_events_;

@@ -22,7 +22,9 @@ __device__ __forceinline__ void store_fluid(const IntegrationArgs& a, uint32_t i
                                             const Vec3d& x, const ParticleUpdate& u) {
   a.d.pos[i] = cell_position_same_cell(a.grid, cell_of_i, x);
   a.d.velrho[i] = make_float4(u.vel.x, u.vel.y, u.vel.z, u.rho);
-  a.d.excl[i] = exclusion_code(a.limits, x, u.vel, u.rho);
+  const uint8_t code = exclusion_code(a.limits, x, u.vel, u.rho);
+  a.d.excl[i] = code;
+  if (code != kExclNone) atomicAdd(&a.scalars->newly_flagged, 1u);  // rare: the lists' next rebuild drops it
 }
 
 __global__ void flag_fluid_kernel(IntegrationArgs a) {

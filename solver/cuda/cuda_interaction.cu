@@ -1,11 +1,13 @@
 // The fused interaction pass on the device: one thread per (cell-sorted) particle gathers its
 // neighbours' pair terms (solver/physics/pair_terms.h) -- continuity, momentum and the dt
-// reductions in one kernel. Instantiated for the fixed variants of solver/physics/variants.h
+// reductions in one kernel; the neighbours from the cell walk, or from the particles' neighbour
+// lists (neighbour_list.cuh) where the backend keeps them. Instantiated for the fixed variants of solver/physics/variants.h
 // and the generic path (plus the SPS gradient pass where SPS can occur).
 #include "common/eos.h"
 #include "solver/cuda/device_memory.h"
 #include "solver/cuda/device_particles.h"
 #include "solver/cuda/neighbour_data.cuh"
+#include "solver/cuda/neighbour_list.cuh"
 #include "solver/cuda/neighbour_walk.cuh"
 #include "solver/cuda/warp_walk.cuh"
 #include "solver/physics/walls.h"
@@ -28,31 +30,23 @@ struct MaySps<FixedVariant<Dim, K, V, D, B, S>> {
 
 __device__ __forceinline__ uint32_t warp_max(uint32_t v) { return __reduce_max_sync(0xffffffffu, v); }
 
-// Block-wide max of three values, then one atomicMax per block and value.
-__device__ __forceinline__ void reduce_max3(uint32_t a, uint32_t b, uint32_t c, DeviceScalars* out) {
-  __shared__ uint32_t s[3][kBlock / 32];
-  a = warp_max(a);
-  b = warp_max(b);
-  c = warp_max(c);
+// Block-wide max of each value, then one atomicMax per block and value.
+template <int N>
+__device__ __forceinline__ void reduce_max(uint32_t (&v)[N], uint32_t* const (&out)[N]) {
+  __shared__ uint32_t s[N][kBlock / 32];
   const int lane = threadIdx.x & 31, warp = threadIdx.x >> 5;
-  if (lane == 0) {
-    s[0][warp] = a;
-    s[1][warp] = b;
-    s[2][warp] = c;
+#pragma unroll
+  for (int k = 0; k < N; ++k) {
+    v[k] = warp_max(v[k]);
+    if (lane == 0) s[k][warp] = v[k];
   }
   __syncthreads();
   if (warp == 0) {
     constexpr int kWarps = kBlock / 32;
-    a = lane < kWarps ? s[0][lane] : 0u;
-    b = lane < kWarps ? s[1][lane] : 0u;
-    c = lane < kWarps ? s[2][lane] : 0u;
-    a = warp_max(a);
-    b = warp_max(b);
-    c = warp_max(c);
-    if (lane == 0) {
-      if (a) atomicMax(&out->max_ace2, a);
-      if (b) atomicMax(&out->max_vel2, b);
-      if (c) atomicMax(&out->max_visc, c);
+#pragma unroll
+    for (int k = 0; k < N; ++k) {
+      v[k] = warp_max(lane < kWarps ? s[k][lane] : 0u);
+      if (lane == 0 && v[k]) atomicMax(out[k], v[k]);
     }
   }
 }
@@ -81,7 +75,10 @@ struct InteractionTuning<FixedVariant<3, K, V, D, BoundModel::MdbcNew, S>> {
   static constexpr int min_blocks = 8, walk_tiles = 4;
 };
 
-template <class O>
+// List: the neighbours come from the particle's list (neighbour_list.cuh), else from the walk.
+// A particle flagged for exclusion since the lists' sort stays in them as a neighbour, as the
+// corrector keeps it (backend.h), but gathers nothing and leaves the reductions.
+template <class O, bool List>
 __global__ void __launch_bounds__(kBlock, InteractionTuning<O>::min_blocks) interaction_kernel(InteractionArgs a) {
   const PhysicsParams& p = a.p;
   const DeviceParticles& d = a.d;
@@ -90,7 +87,7 @@ __global__ void __launch_bounds__(kBlock, InteractionTuning<O>::min_blocks) inte
   if (i == 0) a.out->active = active;
   const float support2 = walk_support2<float>(p);
   const uint8_t fluid_type = uint8_t(ParticleType::Fluid);
-  const bool in = i < active;
+  const bool in = i < active && (!List || d.excl[i] == kExclNone);
   const float4 qi = in ? d.pos[i] : make_float4(0.f, 0.f, 0.f, 0.f);
   const float4 vr = in ? d.velrho[i] : make_float4(0.f, 0.f, 0.f, 0.f);
   const Vec3f vel(vr.x, vr.y, vr.z);
@@ -115,7 +112,22 @@ __global__ void __launch_bounds__(kBlock, InteractionTuning<O>::min_blocks) inte
   const Vec3f oi = offset_of(qi);
   const CellCoord ci = cell_coord_of_index(a.grid, cell_index_of(qi));
   const uint8_t* fluid_cells = fluid ? nullptr : a.cell_has_fluid;
-  if constexpr (InteractionTuning<O>::walk_tiles == 0) {
+  if constexpr (List) {
+    if (fluid || bound) {
+      const float csx = float(a.grid.cell_size.x), csy = float(a.grid.cell_size.y), csz = float(a.grid.cell_size.z);
+      const uint32_t* entries = a.list + i;
+      const size_t stride = a.list_stride;
+      const uint32_t count = a.list_count[i];
+      for (uint32_t k = 0; k < count; ++k) {
+        const uint32_t e = entries[size_t(k) * stride];
+        const uint32_t j = list_index(e);
+        const float4 q = d.pos[j];
+        const Vec3f dr = list_dr(oi, e, csx, csy, csz, q);
+        const float r2 = norm2(dr);
+        if (r2 < support2) body(j, dr, r2, q);
+      }
+    }
+  } else if constexpr (InteractionTuning<O>::walk_tiles == 0) {
     if (fluid || bound)
       for_each_neighbour(
           a.grid, a.cell_start, d.pos, ci, oi, support2,
@@ -132,6 +144,7 @@ __global__ void __launch_bounds__(kBlock, InteractionTuning<O>::min_blocks) inte
         body);
   }
   float ace2 = 0, vel2 = 0, visc = 0;
+  const float speed2_all = in ? norm2(vel) : 0.f;
   if (fluid) {
     d.acedrho[i] = make_float4(acc.acc.x, acc.acc.y, acc.acc.z, fluid_drho<O>(p, acc));
     ace2 = norm2(acc.acc);
@@ -141,7 +154,9 @@ __global__ void __launch_bounds__(kBlock, InteractionTuning<O>::min_blocks) inte
     if (a.dt_all_particles) vel2 = norm2(vel);
     d.acedrho[i] = make_float4(0.f, 0.f, 0.f, bound ? bacc.drho : 0.f);
   }
-  reduce_max3(max_bits(ace2), max_bits(vel2), max_bits(visc), a.out);
+  uint32_t v[4] = {max_bits(ace2), max_bits(vel2), max_bits(visc), max_bits(speed2_all)};
+  uint32_t* const out[4] = {&a.out->max_ace2, &a.out->max_vel2, &a.out->max_visc, &a.out->max_speed2_all};
+  reduce_max(v, out);
 }
 
 // SPS: tau of each fluid particle from its velocity gradient (before the interaction).
@@ -175,7 +190,8 @@ void run_interaction(const InteractionArgs& a, cudaStream_t s) {
   if constexpr (MaySps<O>::value) {
     if (a.p.sps) sps_kernel<O><<<blocks, kBlock, 0, s>>>(a);
   }
-  interaction_kernel<O><<<blocks, kBlock, 0, s>>>(a);
+  if (a.list) interaction_kernel<O, true><<<blocks, kBlock, 0, s>>>(a);
+  else interaction_kernel<O, false><<<blocks, kBlock, 0, s>>>(a);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 // host keeps double. The pair loop reads 16 bytes per candidate and works in float.
 #include <cuda_runtime.h>
 
+#include <cstddef>
 #include <cstdint>
 
 #include "common/point_interpolation.h"
@@ -48,7 +49,13 @@ struct DeviceScalars {
   uint32_t max_ace2 = 0, max_vel2 = 0, max_visc = 0;
   uint32_t active = 0;   // particles in cells (not flagged for exclusion)
   uint32_t flagged = 0;  // collect_excluded: how many are flagged
+  // From here on accumulated from one synced interaction to the next (each interaction clears
+  // only the fields above, kStageScalarBytes): what the neighbour lists' displacement bound and
+  // rebuilds need (cuda_backend.cu), read at the step's one sync.
+  uint32_t max_speed2_all = 0;  // |v|^2 of every active particle (walls, floating bodies too), every interaction
+  uint32_t newly_flagged = 0;   // particles the integration flagged for exclusion
 };
+inline constexpr size_t kStageScalarBytes = offsetof(DeviceScalars, max_speed2_all);
 
 struct InteractionArgs {
   PhysicsParams p;
@@ -58,6 +65,30 @@ struct InteractionArgs {
   const uint8_t* cell_has_fluid = nullptr;  // 1 where a cell holds active fluid (this sort)
   bool dt_all_particles = false;
   DeviceScalars* out = nullptr;
+  // The interaction only: when set, it reads each particle's neighbour list (neighbour_list.cuh)
+  // instead of walking the cells: entry k of particle i at list[k * list_stride + i], list_count[i] entries.
+  const uint32_t* list = nullptr;
+  const uint32_t* list_count = nullptr;
+  uint32_t list_stride = 0;
+};
+
+// The neighbour list's build (cuda_neighbour_list.cu): the cell list of the sort just done, on the
+// stencil one cell wider (list_build_grid), and where the lists and the totals go.
+struct ListTotals {
+  uint32_t max_count = 0;
+  unsigned long long entries = 0;
+};
+struct ListBuildArgs {
+  CellGrid build;  // list_build_grid of the backend's grid
+  const uint32_t* cell_start = nullptr;
+  const uint8_t* cell_has_fluid = nullptr;
+  const float4* pos = nullptr;
+  uint32_t n = 0;
+  float support2 = 0;  // (2h + skin)^2
+  uint32_t* list = nullptr;
+  uint32_t* count = nullptr;
+  uint32_t stride = 0;
+  ListTotals* totals = nullptr;
 };
 
 struct IntegrationArgs {
@@ -66,6 +97,7 @@ struct IntegrationArgs {
   CellGrid grid;
   ExclusionLimits limits;
   DeviceParticles d;
+  DeviceScalars* scalars = nullptr;  // counts the particles flagged (newly_flagged)
 };
 
 // Up to kMotionsPerLaunch motion slots [first, first + count) travel as a kernel argument.
@@ -93,6 +125,12 @@ void launch_renumber(uint32_t* list, uint32_t count, const uint32_t* inverse, cu
 // flags[c] = 1 for every cell c holding an active fluid particle (flags zeroed by the caller).
 void launch_cell_fluid_flags(const DeviceParticles& d, const uint32_t* cell_start, uint32_t cell_count,
                              uint8_t* flags, cudaStream_t s);
+
+// --- neighbour lists (cuda_neighbour_list.cu) ------------------------------------------
+// count[i] = the entries of each active particle, totals = their max and sum (totals zeroed by the caller).
+void launch_list_count(const ListBuildArgs& a, cudaStream_t s);
+// list[k * stride + i] = entry k of each active particle (stride >= n, max_count rows allocated).
+void launch_list_fill(const ListBuildArgs& a, cudaStream_t s);
 
 // --- interaction (cuda_interaction.cu) --------------------------------------------------
 // variant: select_variant() of the physics, -1 for the generic path.

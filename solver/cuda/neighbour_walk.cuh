@@ -12,6 +12,10 @@
 
 namespace sph {
 
+// o - k * cell: a query offset moved k cells along one axis. Every r_ij of the walks and of the
+// neighbour lists (neighbour_list.cuh) goes through it, so that they round alike to the bit.
+SPH_HD SPH_INLINE float cell_shifted(float o, int k, float cell) { return o - float(k) * cell; }
+
 // The stencil around the query (cell c, offset oi); Filtered: only the cells of seam class k
 // along the increment axis (cell_grid.h). Unfiltered, the plain walk with nothing added.
 template <bool Filtered, class Fn>
@@ -36,7 +40,7 @@ SPH_HD SPH_INLINE void walk_seam_class(const CellGrid& g, const uint32_t* __rest
     for (uint32_t j = b; j < e; ++j) {
       while (j >= next) next = ++m + 1 < cells ? start[base + m + 1] : e;
       const float4 q = pos[j];
-      const Vec3f dr{oi.x - float(kx + m) * csx - q.x, ys - q.y, zs - q.z};
+      const Vec3f dr{cell_shifted(oi.x, kx + m, csx) - q.x, ys - q.y, zs - q.z};
       const float r2 = norm2(dr);
       if (r2 < support2) fn(j, dr, r2, q);
     }
@@ -45,13 +49,13 @@ SPH_HD SPH_INLINE void walk_seam_class(const CellGrid& g, const uint32_t* __rest
     int nz;
     double unused;
     if (!g.neighbour_coord(c.z, oz, 2, nz, unused)) continue;
-    const float zs = oi.z - float(oz) * csz;
+    const float zs = cell_shifted(oi.z, oz, csz);
     for (int oy = ylo; oy <= yhi; ++oy) {
       int ny = 0;
       double sy = 0;
       if (g.dim == 3 && !g.neighbour_coord(c.y, oy, 1, ny, sy)) continue;
       if (Filtered && !g.in_seam_class(1, sy, k)) continue;
-      const float ys = oi.y - float(oy) * csy;
+      const float ys = cell_shifted(oi.y, oy, csy);
       int first = -1, last = -1, kfirst = 0;
       for (int ox = -reach; ox <= reach; ++ox) {
         int nx;

@@ -51,17 +51,17 @@ __device__ __forceinline__ void for_each_neighbour_warp(const CellGrid& g, const
   // r_ij of candidate q, whose cell lies cell_index_of(q) - row_start - c.x cells from c along x.
   auto offset = [&](const float4& q, int row_start, float ys, float zs) {
     const int kx = int(cell_index_of(q)) - row_start - c.x;
-    return Vec3f{oi.x - float(kx) * csx - q.x, ys - q.y, zs - q.z};
+    return Vec3f{cell_shifted(oi.x, kx, csx) - q.x, ys - q.y, zs - q.z};
   };
   for (int oz = -reach; oz <= reach; ++oz) {
     int nz;
     double unused;
     if (!g.neighbour_coord(cz, oz, 2, nz, unused)) continue;
-    const float zs = oi.z - float(oz) * csz;
+    const float zs = cell_shifted(oi.z, oz, csz);
     for (int oy = ylo; oy <= yhi; ++oy) {
       int ny = 0;
       if (g.dim == 3 && !g.neighbour_coord(cy, oy, 1, ny, unused)) continue;
-      const float ys = oi.y - float(oy) * csy;
+      const float ys = cell_shifted(oi.y, oy, csy);
       const int row_start = g.index(0, ny, nz);
       const uint32_t b = start[row_start + x_lo], e = start[row_start + x_hi + 1];
       for (uint32_t base = b; base < e; base += 32 * Tiles) {

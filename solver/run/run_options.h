@@ -31,6 +31,10 @@ struct RunOptions {
   double probe_dry = 0.5;
   // The numerical health check (solver/run/health_monitor.h) runs after every health_every-th step.
   int64_t health_every = 0;  // 0: every step on the CPU, every 10th on the GPU (simulation.cpp)
+  // GPU neighbour lists (solver/backend.h, BackendSetup): auto, on or off, and the skin as a
+  // fraction of 2h.
+  std::string neighbour_list = "auto";
+  std::optional<double> list_skin;  // none: kDefaultListSkin
   // Tests only: called after each step (its number) and before its health check, e.g. to put a
   // bad value into the backend's state.
   std::function<void(uint64_t step, Backend& backend)> after_step;

@@ -162,6 +162,11 @@ void check_probe_options(const RunOptions& opt) {
   for (const Vec3d& x : opt.probes)
     if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
       fail("--probe: expected finite coordinates x,y,z (m), got ", x.x, ",", x.y, ",", x.z);
+  if (opt.neighbour_list != "auto" && opt.neighbour_list != "on" && opt.neighbour_list != "off")
+    fail("--neighbour-list: expected auto, on or off, got '", opt.neighbour_list, "'");
+  // At most one cell of the GPU's grid (h in 3D, 2h in 2D; the backend checks the grid's cells).
+  if (opt.list_skin && !(*opt.list_skin > 0 && *opt.list_skin <= 1))
+    fail("--list-skin: expected a fraction of 2h in (0, 1] (0.5 at most in 3D), got ", *opt.list_skin);
 }
 
 // ---- Set up.
@@ -201,6 +206,10 @@ BackendSetup backend_setup(const RunOptions& opt, const CaseDescription& cd, Bou
   setup.floating_of_mk = motion.floating().body_of_mk();
   setup.floating_particle_mass = motion.floating().particle_masses();
   setup.threads = opt.threads;
+  setup.neighbour_list = opt.neighbour_list == "on"    ? NeighbourListMode::On
+                         : opt.neighbour_list == "off" ? NeighbourListMode::Off
+                                                       : NeighbourListMode::Auto;
+  if (opt.list_skin) setup.list_skin = *opt.list_skin;
   return setup;
 }
 
@@ -532,6 +541,13 @@ RunSummary Run::summary(uint64_t step0) const {
                 t.neighbours, t.boundary_correction, t.interaction, t.integration, t.transfer);
     if (par_.shifting != 0) std::printf(", shifting %.4f s", t.shifting);
     std::printf("\n");
+    const NeighbourListStats nl = backend_->neighbour_list_stats();
+    if (nl.used)
+      std::printf("solve: neighbour lists: %llu rebuilds in %llu steps (%.1f steps per rebuild), %.1f entries per "
+                  "particle (max %u), %.1f MB (%.0f B/particle)\n",
+                  (unsigned long long)nl.rebuilds, (unsigned long long)nl.steps,
+                  double(nl.steps) / double(nl.rebuilds), nl.mean_entries, nl.max_entries, double(nl.bytes) / 1e6,
+                  nl.particles ? double(nl.bytes) / double(nl.particles) : 0.0);
     uint64_t last[kBoundModeCount];
     if (bm_steps_ && backend_->boundmode_counts(last)) print_boundmode_summary(last, bm_sum_, bm_steps_);
   }

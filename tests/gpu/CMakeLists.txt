@@ -12,6 +12,9 @@ if(SPH_HAVE_CUDA)
   target_include_directories(test_gpu_memory PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   sph_add_test(test_gpu_neighbour_walk SOURCES test_neighbour_walk.cpp LIBS sph_solver CUDA::cudart_static
                LABELS "unit")
+  # The neighbour lists' build, run on the host against brute force and the walk.
+  sph_add_test(test_gpu_neighbour_list SOURCES test_neighbour_list.cpp LIBS sph_solver CUDA::cudart_static
+               LABELS "unit")
   # The interaction's warp walk on the device against the plain walk.
   sph_add_test(test_gpu_warp_walk SOURCES test_warp_walk.cu LIBS sph_solver CUDA::cudart LABELS "gpu")
   target_include_directories(test_gpu_warp_walk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -876,6 +876,12 @@ HealthSums CudaBackend::health_sums() {
   return *host_health_;
 }
 
+std::vector<float4> CudaBackend::download_acedrho() const {
+  std::vector<float4> v = download_range<float4>(acedrho_, 0, n_, stream_);
+  cuda_check(cudaStreamSynchronize(stream_), "download_acedrho");
+  return v;
+}
+
 size_t CudaBackend::device_bytes() const {
   size_t b = 0;
   for (const DeviceBlock* d : {&id_, &mk_, &type_, &excl_, &pos_, &velrho_, &pos_pre_, &velrho_pre_, &acedrho_,

@@ -60,6 +60,10 @@ class CudaBackend final : public Backend {
 
   NeighbourListStats neighbour_list_stats() const override;
 
+  // Tests: the last interaction's dv/dt (xyz) and drho/dt (w) of the n particles, in the
+  // backend's current order (valid until the next sort: build_neighbours, collect_excluded).
+  std::vector<float4> download_acedrho() const;
+
   // Device memory held, in bytes (for the benchmark's bytes per particle).
   size_t device_bytes() const;
 

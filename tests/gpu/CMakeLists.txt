@@ -12,6 +12,10 @@ if(SPH_HAVE_CUDA)
   target_include_directories(test_gpu_memory PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   sph_add_test(test_gpu_neighbour_walk SOURCES test_neighbour_walk.cpp LIBS sph_solver CUDA::cudart_static
                LABELS "unit")
+  # The interaction from the neighbour lists against the cell walk's, on the device.
+  sph_add_test(test_gpu_list_interaction SOURCES test_gpu_list_interaction.cpp LIBS sph_solver_testkit CUDA::cudart
+               LABELS "gpu")
+  target_include_directories(test_gpu_list_interaction PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # The neighbour lists' build, run on the host against brute force and the walk.
   sph_add_test(test_gpu_neighbour_list SOURCES test_neighbour_list.cpp LIBS sph_solver CUDA::cudart_static
                LABELS "unit")

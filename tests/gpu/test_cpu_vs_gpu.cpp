@@ -31,23 +31,22 @@ namespace {
 
 constexpr int kSteps = 200;
 
-// The two runs are left in *runs (CPU, GPU) when given, for checks of their own.
-void expect_same_fields(const char* name, const BuiltCase& bc, size_t expected_exclusions = 0,
-                        std::pair<SteppedRun, SteppedRun>* runs = nullptr) {
-  if (!gpu_backend_available()) GTEST_SKIP() << "no CUDA device (or no CUDA backend in this build)";
-  auto cpu = make_cpu_backend();
-  auto gpu = make_gpu_backend();
-  const SteppedRun a = run_steps(*cpu, bc.cd, bc.particles, kSteps);
-  const SteppedRun b = run_steps(*gpu, bc.cd, bc.particles, kSteps);
-  if (runs) *runs = {a, b};
+// Runs a and b of `bc` agree within the tolerances above (`versus`: "CPU vs GPU", ...).
+void expect_within_rounding(const char* name, const char* versus, const BuiltCase& bc, const SteppedRun& a,
+                            const SteppedRun& b, size_t expected_exclusions) {
   const Constants& c = bc.cd.constants;
   const FieldDiff d = compare_fields(a.particles, b.particles, bc.particles);
   const double ddt = max_relative_difference(a.dt, b.dt);
-  std::printf("%s: %zu particles, %d steps to t = %.5f s (max displacement %.3g dp, max speed %.3g m/s)\n"
-              "  CPU vs GPU: max |dx| = %.3g dp, max |dv| = %.3g m/s = %.3g c0, max |drho| = %.3g kg/m^3 = %.3g rho0, "
+  std::printf("%s: %zu particles, %zu steps to t = %.5f s (max displacement %.3g dp, max speed %.3g m/s)\n"
+              "  %s: max |dx| = %.3g dp, max |dv| = %.3g m/s = %.3g c0, max |drho| = %.3g kg/m^3 = %.3g rho0, "
               "max dt difference %.3g (relative)\n",
-              name, a.particles.size(), kSteps, a.time, d.max_disp / c.dp, d.max_speed, d.pos / c.dp, d.vel,
-              d.vel / c.c0, d.rho, d.rho / c.rho0, ddt);
+              name, a.particles.size(), a.dt.size(), a.time, d.max_disp / c.dp, d.max_speed, versus, d.pos / c.dp,
+              d.vel, d.vel / c.c0, d.rho, d.rho / c.rho0, ddt);
+  for (const SteppedRun* r : {&a, &b})
+    if (r->lists.used)
+      std::printf("  neighbour lists: %llu rebuilds in %llu steps, %.1f entries per particle (max %u)\n",
+                  (unsigned long long)r->lists.rebuilds, (unsigned long long)r->lists.steps, r->lists.mean_entries,
+                  r->lists.max_entries);
   if (!a.boundmode_counts.empty())
     std::printf("  mDBC: max |drho| of wall particles %.3g kg/m^3, BoundMode differing on %zu particles, "
                 "last counts (CPU) DBC %llu first-order %llu Shepard %llu/%llu/%llu rho0 %llu off %llu\n",
@@ -76,6 +75,40 @@ void expect_same_fields(const char* name, const BuiltCase& bc, size_t expected_e
   EXPECT_LT(d.vel, 1e-5 * c.c0);
   EXPECT_LT(d.rho, 5e-5 * c.rho0);
   EXPECT_LT(ddt, 1e-5);
+}
+
+// The two runs are left in *runs (CPU, GPU) when given, for checks of their own.
+void expect_same_fields(const char* name, const BuiltCase& bc, size_t expected_exclusions = 0,
+                        std::pair<SteppedRun, SteppedRun>* runs = nullptr) {
+  if (!gpu_backend_available()) GTEST_SKIP() << "no CUDA device (or no CUDA backend in this build)";
+  auto cpu = make_cpu_backend();
+  auto gpu = make_gpu_backend();
+  const SteppedRun a = run_steps(*cpu, bc.cd, bc.particles, kSteps);
+  const SteppedRun b = run_steps(*gpu, bc.cd, bc.particles, kSteps);
+  if (runs) *runs = {a, b};
+  expect_within_rounding(name, "CPU vs GPU", bc, a, b, expected_exclusions);
+}
+
+// The GPU's neighbour lists (solve --neighbour-list): 200 steps of the 3D dam break with the
+// lists on against the lists off (the cell walk every step) and against the CPU, within the same
+// tolerances; the lists were rebuilt more than once and reused on at least half of the steps.
+TEST(CpuVsGpu, DamBreak3DNeighbourListsOnAndOff) {
+  if (!gpu_backend_available()) GTEST_SKIP() << "no CUDA device (or no CUDA backend in this build)";
+  const BuiltCase bc = dam_break_3d_case();
+  constexpr int kListSteps = kSteps;
+  auto cpu = make_cpu_backend();
+  auto on = make_gpu_backend();
+  auto off = make_gpu_backend();
+  const SteppedRun a = run_steps(*cpu, bc.cd, bc.particles, kListSteps);
+  const SteppedRun b = run_steps(*on, bc.cd, bc.particles, kListSteps, NeighbourListMode::On);
+  const SteppedRun c = run_steps(*off, bc.cd, bc.particles, kListSteps, NeighbourListMode::Off);
+  ASSERT_TRUE(b.lists.used);
+  EXPECT_EQ(b.lists.steps, uint64_t(kListSteps));
+  EXPECT_GT(b.lists.rebuilds, 1u);
+  EXPECT_LE(b.lists.rebuilds, uint64_t(kListSteps / 2));
+  EXPECT_FALSE(c.lists.used);
+  expect_within_rounding("dam break 3D, lists on", "GPU lists on vs off", bc, b, c, 0);
+  expect_within_rounding("dam break 3D, lists on", "CPU vs GPU lists on", bc, a, b, 0);
 }
 
 TEST(CpuVsGpu, StillWater2D) { expect_same_fields("still water 2D", still_water_case()); }

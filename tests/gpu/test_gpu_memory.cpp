@@ -3,7 +3,7 @@
 // free memory in the message; and the estimate it refuses on follows what upload() really
 // allocates (measured here with cudaMemGetInfo): a case given its measured allocation plus a slack
 // is accepted, one given that allocation minus the slack is refused. The slack is 1 % plus the
-// runtime's rounding of each of upload()'s 17 blocks to 2 MiB pages; one float4 array missed by
+// runtime's rounding of each of upload()'s 18 blocks (17 and the neighbour lists' counts) to 2 MiB pages; one float4 array missed by
 // the estimate (16 bytes a particle) is twice the slack. Skips without a GPU.
 #include <gtest/gtest.h>
 #include <cuda_runtime.h>
@@ -87,7 +87,7 @@ TEST(GpuMemory, TheRefusalFollowsTheMeasuredAllocation) {
   const size_t used = measured_upload_bytes(bc);
   ASSERT_GT(used, bc.particles.size() * 80) << "upload() allocates at least its five float4 arrays";
 
-  const size_t slack = used / 100 + 17 * (size_t(2) << 20);
+  const size_t slack = used / 100 + 18 * (size_t(2) << 20);
   ASSERT_LT(2 * slack, bc.particles.size() * 16);
   std::string message;
   EXPECT_TRUE(upload_is_refused(bc, used - slack, message)) << "short of the measured " << used << " bytes";

@@ -22,9 +22,11 @@ namespace sph::test {
 // The wall model of a case, as solve resolves it (Boundary, SlipMode; solver/physics/walls.h).
 inline BoundModel bound_model_of(const Parameters& p) { return wall_bound(wall_model_of(p)); }
 
-inline BackendSetup backend_setup_for(const CaseDescription& cd) {
+// `lists`: solve's --neighbour-list (the GPU backend's neighbour lists; the CPU ignores it).
+inline BackendSetup backend_setup_for(const CaseDescription& cd, NeighbourListMode lists = NeighbourListMode::Auto) {
   const Parameters& par = cd.parameters;
   BackendSetup s;
+  s.neighbour_list = lists;
   s.physics = make_physics_params(cd, bound_model_of(par));
   s.algorithm = par.step_algorithm;
   s.exclusion.domain_min = par.domain_min;
@@ -50,10 +52,12 @@ struct SteppedRun {
   std::vector<std::vector<uint64_t>> boundmode_counts;  // mDBC: each step's BoundMode counts
   std::vector<FloatingDriver::Record> bodies;  // floating bodies after the last step
   double time = 0;
+  NeighbourListStats lists;  // what the backend's neighbour lists did
 };
 
-inline SteppedRun run_steps(Backend& b, const CaseDescription& cd, const ParticleArrays& initial, int steps) {
-  b.setup(backend_setup_for(cd));
+inline SteppedRun run_steps(Backend& b, const CaseDescription& cd, const ParticleArrays& initial, int steps,
+                            NeighbourListMode lists = NeighbourListMode::Auto) {
+  b.setup(backend_setup_for(cd, lists));
   b.upload(initial);
   SteppedRun out;
   std::vector<ExcludedParticle>& ex = out.excluded;
@@ -76,6 +80,7 @@ inline SteppedRun run_steps(Backend& b, const CaseDescription& cd, const Particl
   for (int k = 0; k < motion.floating().count(); ++k) out.bodies.push_back(motion.floating().record(k));
   out.time = time;
   b.download(out.particles);
+  out.lists = b.neighbour_list_stats();
   return out;
 }
 

@@ -2,7 +2,7 @@
 # machine may lack CGAL and VTK), the host-side pair counts, and, with the CUDA backend, the
 # memory probe and the card's ceilings. They build with or without the tests.
 add_library(sph_bench STATIC tank_case.cpp neighbour_stats.cpp sorted_layout.cpp warp_stats.cpp cluster_stats.cpp
-            lockstep_stats.cpp)
+            lockstep_stats.cpp list_stats.cpp)
 target_link_libraries(sph_bench PUBLIC sph_solver)
 target_include_directories(sph_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -21,6 +21,7 @@
 #include "common/error.h"
 #include "cluster_stats.h"
 #include "neighbour_stats.h"
+#include "list_stats.h"
 #include "lockstep_stats.h"
 #include "warp_stats.h"
 #include "tank_case.h"
@@ -142,7 +143,7 @@ Vec3f wall_normal(const Vec3d& x, double length, double width, const Box& ob, do
 int main(int argc, char** argv) {
   double dp = 0.01, coefh = 1.0, coefsound = 20;
   int layers = 3;
-  bool stats = true, warp_stats = false, cluster_stats = false, lockstep_stats = false;
+  bool stats = true, warp_stats = false, cluster_stats = false, lockstep_stats = false, list_stats = false;
   double floating_density = 0;
   std::string out;
   CLI::App app{"make_dambreak_case: SPHERIC Test 2 dam break (tank 3.22 x 1 x 1 m, column 1.228 x 1 x 0.55 m, box\n"
@@ -165,6 +166,9 @@ int main(int argc, char** argv) {
   app.add_flag("--warp-stats", warp_stats,
                "also count the DBC pass's pair-body runs per warp, plain and tiled walk (bench/warp_stats.h; "
                "about as long again as the neighbour count)");
+  app.add_flag("--list-stats", list_stats,
+               "also count the GPU neighbour lists' entries per particle at skins 0.1, 0.15, 0.2 of 2h "
+               "(bench/list_stats.h)");
   app.add_flag("--cluster-stats", cluster_stats,
                "also count the DBC pass as cluster pairs of 8 x 4 particles (bench/cluster_stats.h)");
   CLI11_PARSE(app, argc, argv);
@@ -245,6 +249,12 @@ int main(int argc, char** argv) {
         const sph::bench::LockstepStats ls = sph::bench::count_lockstep(bc.cd, p, m);
         sph::bench::write_lockstep_stats(st, ls);
         sph::bench::write_lockstep_stats(std::cout, ls);
+      }
+    if (list_stats)
+      for (double skin : {0.1, 0.15, 0.2}) {
+        const sph::bench::ListStats ls = sph::bench::count_list_entries(bc.cd, p, skin);
+        sph::bench::write_list_stats(st, ls);
+        sph::bench::write_list_stats(std::cout, ls);
       }
     if (cluster_stats) {
       const sph::bench::ClusterStats cs = sph::bench::count_cluster_pairs(bc.cd, p);

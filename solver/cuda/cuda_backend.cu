@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -572,43 +573,43 @@ void CudaBackend::build_lists() {
   b.support2 = list_support2_;
   b.count = list_count_.as<uint32_t>();
   b.totals = list_totals_.as<ListTotals>();
-  cuda_check(cudaMemsetAsync(b.totals, 0, sizeof(ListTotals), stream_), "cudaMemsetAsync");
-  launch_list_count(b, stream_);
-  cuda_check(cudaMemcpyAsync(host_list_totals_, b.totals, sizeof(ListTotals), cudaMemcpyDeviceToHost, stream_),
-             "cudaMemcpyAsync");
-  cuda_check(cudaStreamSynchronize(stream_), "neighbour list count");  // the one sync of a rebuild
-  const ListTotals t = *host_list_totals_;
-  const size_t stride = (size_t(n_) + 31) / 32 * 32;
-  const size_t need = size_t(t.max_count) * stride * sizeof(uint32_t);
-  if (need > list_.bytes()) {
-    // Room for a fifth more entries, so that a slowly growing maximum does not reallocate at
-    // every rebuild; where that does not fit, what this build needs.
+  const size_t stride = std::max<size_t>((size_t(n_) + 31) / 32 * 32, 32);
+  b.stride = uint32_t(stride);
+  for (int pass = 0; pass < 2; ++pass) {
+    b.list = list_.as<uint32_t>();
+    b.rows = uint32_t(std::min<size_t>(list_.bytes() / (stride * sizeof(uint32_t)), UINT32_MAX));
+    cuda_check(cudaMemsetAsync(b.totals, 0, sizeof(ListTotals), stream_), "cudaMemsetAsync");
+    launch_list_build(b, stream_);
+    cuda_check(cudaMemcpyAsync(host_list_totals_, b.totals, sizeof(ListTotals), cudaMemcpyDeviceToHost, stream_),
+               "cudaMemcpyAsync");
+    cuda_check(cudaStreamSynchronize(stream_), "neighbour list build");  // the one sync of a rebuild
+    const ListTotals t = *host_list_totals_;
+    if (t.max_count <= b.rows) {
+      list_stride_ = b.stride;
+      list_valid_ = true;
+      drift_bound_ = last_increment_ = 0;
+      ++list_stats_.rebuilds;
+      list_entry_means_ += n_ ? double(t.entries) / double(n_) : 0.0;
+      list_stats_.max_entries = std::max(list_stats_.max_entries, t.max_count);
+      return;
+    }
+    // A list outgrew the rows: room for a fifth more entries than now (so that a slowly growing
+    // maximum does not reallocate at every rebuild), or where that does not fit, what it needs.
+    const size_t need = size_t(t.max_count) * stride * sizeof(uint32_t), want = need + need / 5;
     size_t free_bytes = 0, total = 0;
     cuda_check(cudaMemGetInfo(&free_bytes, &total), "cudaMemGetInfo");
     const size_t room = free_bytes + list_.bytes();
-    const size_t want = need + need / 5;
-    if (need > room) {
+    list_.release();
+    if (need > room || pass == 1) {
       char why[200];
       std::snprintf(why, sizeof why, "the lists need %.0f MB (%u entries a particle), the card has %.0f MB free",
                     double(need) / 1e6, t.max_count, double(room) / 1e6);
-      list_.release();
       list_count_.release();
       refuse_lists(why);
       return;
     }
-    list_.release();
     list_.allocate(want <= room ? want : need);
   }
-  b.list = list_.as<uint32_t>();
-  b.stride = uint32_t(stride);
-  launch_list_fill(b, stream_);
-  list_stride_ = uint32_t(stride);
-  list_valid_ = true;
-  drift_bound_ = last_increment_ = 0;
-  const uint32_t active = n_;  // after the sort the flagged are few: the mean over all held
-  ++list_stats_.rebuilds;
-  list_entry_means_ += active ? double(t.entries) / double(active) : 0.0;
-  list_stats_.max_entries = std::max(list_stats_.max_entries, t.max_count);
 }
 
 void CudaBackend::add_drift(double dt) {

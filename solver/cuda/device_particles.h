@@ -87,7 +87,7 @@ struct ListBuildArgs {
   float support2 = 0;  // (2h + skin)^2
   uint32_t* list = nullptr;
   uint32_t* count = nullptr;
-  uint32_t stride = 0;
+  uint32_t stride = 0, rows = 0;  // rows: the entries per particle the list has room for
   ListTotals* totals = nullptr;
 };
 
@@ -127,10 +127,9 @@ void launch_cell_fluid_flags(const DeviceParticles& d, const uint32_t* cell_star
                              uint8_t* flags, cudaStream_t s);
 
 // --- neighbour lists (cuda_neighbour_list.cu) ------------------------------------------
-// count[i] = the entries of each active particle, totals = their max and sum (totals zeroed by the caller).
-void launch_list_count(const ListBuildArgs& a, cudaStream_t s);
-// list[k * stride + i] = entry k of each active particle (stride >= n, max_count rows allocated).
-void launch_list_fill(const ListBuildArgs& a, cudaStream_t s);
+// list[k * stride + i] = entry k < rows of each active particle i (stride >= n); count[i] = its
+// entries, all of them; totals += their max and sum (zeroed by the caller).
+void launch_list_build(const ListBuildArgs& a, cudaStream_t s);
 
 // --- interaction (cuda_interaction.cu) --------------------------------------------------
 // variant: select_variant() of the physics, -1 for the generic path.

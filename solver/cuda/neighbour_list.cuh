@@ -3,7 +3,7 @@
 // At a rebuild (right after a sort) every active particle lists the candidates within 2h + skin
 // that the interaction would take (fluid: every other particle; boundary: fluid ones), found by
 // the walk of neighbour_walk.cuh on a stencil one cell wider (reach + 1: the reach-cell stencil
-// covers only 2h beyond the query's cell). Until the next sort the particles keep their indices
+// covers only 2h beyond the query's cell), less the cells farther than 2h + skin from the particle. Until the next sort the particles keep their indices
 // and their positions stay relative to their sorted cells, so an entry -- j and the cell offset
 // (ox, oy, oz) of j's cell from i's -- gives r_ij = o_i - o_j - (ox, oy, oz) * cell_size through
 // cell_shifted, exactly as the walk computes it (also through a periodic wrap). The interaction
@@ -86,7 +86,7 @@ SPH_HD SPH_INLINE void for_each_list_entry(const CellGrid& build, const uint32_t
   const bool fluid = type_of(qi) == fluid_type;
   const Vec3f oi = offset_of(qi);
   const float csx = float(build.cell_size.x), csy = float(build.cell_size.y), csz = float(build.cell_size.z);
-  for_each_neighbour(
+  for_each_neighbour_pruned(
       build, start, pos, cell_coord_of_index(build, cell_index_of(qi)), oi, support2,
       [&](uint32_t j, const Vec3f& dr, float, const float4& q) {
         if (j == i || !(fluid || type_of(q) == fluid_type)) return;

@@ -16,9 +16,20 @@ namespace sph {
 // neighbour lists (neighbour_list.cuh) goes through it, so that they round alike to the bit.
 SPH_HD SPH_INLINE float cell_shifted(float o, int k, float cell) { return o - float(k) * cell; }
 
+// How far the query at offset o (in its cell) lies from the cell k cells away along an axis,
+// that cell being cell n of the axis: the edge cells of a non-periodic axis also hold what lies
+// beyond the grid (cell_grid.h clamps), so they reach out without end on that side.
+SPH_HD SPH_INLINE float cell_gap(const CellGrid& g, int axis, int n, float o, int k, float cell) {
+  const bool open_below = !g.periodic[axis] && n == 0, open_above = !g.periodic[axis] && n == g.nc[axis] - 1;
+  const float lo = float(k) * cell - o, hi = o - float(k + 1) * cell;
+  return lo > 0.f && !open_below ? lo : hi > 0.f && !open_above ? hi : 0.f;
+}
+
 // The stencil around the query (cell c, offset oi); Filtered: only the cells of seam class k
 // along the increment axis (cell_grid.h). Unfiltered, the plain walk with nothing added.
-template <bool Filtered, class Fn>
+// Prune: cells farther than sqrt(support2) from the query are not visited (the neighbour lists'
+// wider stencil, neighbour_list.cuh); the others in the same order.
+template <bool Filtered, bool Prune = false, class Fn>
 SPH_HD SPH_INLINE void walk_seam_class(const CellGrid& g, const uint32_t* __restrict__ start,
                                        const float4* __restrict__ pos, const CellCoord& c, const Vec3f& oi,
                                        float support2, Fn& fn, const uint8_t* fluid_cells, int k) {
@@ -49,18 +60,26 @@ SPH_HD SPH_INLINE void walk_seam_class(const CellGrid& g, const uint32_t* __rest
     int nz;
     double unused;
     if (!g.neighbour_coord(c.z, oz, 2, nz, unused)) continue;
+    const float gz = Prune ? cell_gap(g, 2, nz, oi.z, oz, csz) : 0.f;
+    if (Prune && gz * gz >= support2) continue;
     const float zs = cell_shifted(oi.z, oz, csz);
     for (int oy = ylo; oy <= yhi; ++oy) {
       int ny = 0;
       double sy = 0;
       if (g.dim == 3 && !g.neighbour_coord(c.y, oy, 1, ny, sy)) continue;
       if (Filtered && !g.in_seam_class(1, sy, k)) continue;
+      const float gy = Prune && g.dim == 3 ? cell_gap(g, 1, ny, oi.y, oy, csy) : 0.f;
+      if (Prune && gz * gz + gy * gy >= support2) continue;
       const float ys = cell_shifted(oi.y, oy, csy);
       int first = -1, last = -1, kfirst = 0;
       for (int ox = -reach; ox <= reach; ++ox) {
         int nx;
         double sx;
         if (!g.neighbour_coord(c.x, ox, 0, nx, sx)) continue;
+        if (Prune) {
+          const float gx = cell_gap(g, 0, nx, oi.x, ox, csx);
+          if (gz * gz + gy * gy + gx * gx >= support2) continue;
+        }
         if (Filtered && !g.in_seam_class(0, sx, k)) continue;
         if (first >= 0 && nx == last + 1) {
           last = nx;
@@ -113,6 +132,15 @@ SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __r
     }
     walk_seam_class<true>(g, start, pos, cq, off, support2, fn, fluid_cells, k);
   }
+}
+
+// The plain walk (no periodic increments) that skips the cells beyond the support: the neighbour
+// lists' build on its wider stencil (neighbour_list.cuh). The same calls as for_each_neighbour.
+template <class Fn>
+SPH_HD SPH_INLINE void for_each_neighbour_pruned(const CellGrid& g, const uint32_t* __restrict__ start,
+                                                 const float4* __restrict__ pos, const CellCoord& c, const Vec3f& oi,
+                                                 float support2, Fn&& fn, const uint8_t* fluid_cells = nullptr) {
+  walk_seam_class<false, true>(g, start, pos, c, oi, support2, fn, fluid_cells, 0);
 }
 
 }  // namespace sph

@@ -163,6 +163,8 @@ def main():
             r["ms_step1"] = 1e3 * s1 if s1 is not None else None
             r["ms_mid_step"] = 1e3 * mid if mid is not None else None
             r["dt_last"] = num(d, "dt_last")
+        for k in ("lists_rebuilds", "lists_steps", "lists_mean_entries", "lists_max_entries", "lists_mb"):
+            r[k] = num(d, k)  # solve's neighbour-list line (none: the lists were not used)
         # Floors of this run's work on this card.
         if bw and "bytes_per_particle_step" in r:
             r["floor_memory_ms"] = 1e3 * r["bytes_per_particle_step"] * n / bw
@@ -183,7 +185,7 @@ def main():
             "mem_getinfo_B_per_particle", "smi_used_MiB", "ms_neighbours", "ms_interaction", "ms_mdbc",
             "ms_integration", "ms_rest", "ms_step1", "ms_mid_step", "dt_last", "fp32_flop_per_step",
             "fp64_flop_per_step", "bytes_per_particle_step", "floor_memory_ms", "floor_fp32_ms", "floor_fp64_ms",
-            "floor_ms", "gap"]
+            "floor_ms", "gap", "lists_rebuilds", "lists_steps", "lists_mean_entries", "lists_max_entries", "lists_mb"]
     with open(a.csv, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
         w.writeheader()

@@ -235,6 +235,11 @@ TEST(SolveCli, ProbeOptions) {
   refused("--probe 0,0,0 --probe-every 1.5", "--probe-every");
   refused("--probe 0,0,0 --probe-dry -1", "--probe-dry");
   refused("--probe 0,0,0 --probe-dry wet", "--probe-dry");
+  // The GPU neighbour lists' options are checked on every device.
+  refused("--neighbour-list sometimes", "--neighbour-list");
+  refused("--list-skin 0", "--list-skin: expected a fraction of 2h in (0, 1] (0.5 at most in 3D), got 0");
+  refused("--list-skin 1.5", "--list-skin: expected a fraction of 2h in (0, 1]");
+  refused("--list-skin wide", "--list-skin");
   EXPECT_EQ(run(casep + " " + dir + "/bad --device cpu --probe 1,2", err), 2);
   EXPECT_FALSE(fs::exists(dir + "/bad"));
 }

@@ -304,6 +304,7 @@ InteractionArgs CudaBackend::walk_args() const {
   a.d = view();
   a.cell_start = cell_start_.as<uint32_t>();
   a.cell_has_fluid = cell_has_fluid_.as<uint8_t>();
+  a.drift = list_on_ && list_valid_ ? float(drift_bound_) : 0.f;
   return a;
 }
 
@@ -764,7 +765,8 @@ void CudaBackend::symplectic_corrector(double dt, const MotionStep* motions, int
   flagged_at_tail_ = false;
   if (setup_.physics.shifting.mode != ShiftMode::None) {  // cuda_shifting.cu: adds the shift to x^n
     time_begin(Pass::Shifting);
-    launch_shifting(ShiftingArgs{setup_.physics, grid_, view(), cell_start_.as<uint32_t>()}, dt, stream_);
+    launch_shifting(ShiftingArgs{setup_.physics, grid_, view(), cell_start_.as<uint32_t>(), walk_args().drift}, dt,
+                    stream_);
     time_end();
   }
   time_begin(Pass::Integration);

@@ -42,9 +42,9 @@ __global__ void particle_loads_kernel(InteractionArgs a, const uint32_t* list, u
   const ContactParams contact = floating_contact_params(p);
   const Vec3d vk(nk.vel);
   ParticleLoadGather g;
-  for_each_neighbour(
+  for_each_neighbour_since_sort(
       a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qk)), offset_of(qk),
-      walk_support2<float>(p), [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
+      walk_support2<float>(p), a.drift, [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
         const uint8_t type_j = type_of(q);
         if (type_j == fluid) {
           g.fluid_neighbour<O>(p, fluid_self_data<O>(p, d, j, d.velrho[j]), nk, dr, r2);

@@ -174,8 +174,8 @@ __global__ void __launch_bounds__(kBlock) sps_kernel(InteractionArgs a) {
   const float4 vr = d.velrho[i];
   const Vec3f vi(vr.x, vr.y, vr.z);
   VelGrad g;
-  for_each_neighbour(a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi),
-                     walk_support2<float>(p), [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
+  for_each_neighbour_since_sort(a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)),
+                                offset_of(qi), walk_support2<float>(p), a.drift, [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
                        if (j == i) return;
                        sps_gradient_pair<O>(p, vi, neighbour_data<O>(p, d, j, type_of(q) == uint8_t(ParticleType::Fluid), false),
                                             dr, r2, g);

@@ -43,8 +43,8 @@ __global__ void __launch_bounds__(kBlock) mdbc_kernel(InteractionArgs a, MotionB
   MdbcGhostSums<D, float> s(p.rho0);
   // Rows of cells without fluid are skipped (a dry wall walks nothing): the sums are the same.
   if (corrected)
-    for_each_neighbour(
-        grid, a.cell_start, d.pos, cg, Vec3f(xg - og), walk_support2<float>(p),
+    for_each_neighbour_since_sort(
+        grid, a.cell_start, d.pos, cg, Vec3f(xg - og), walk_support2<float>(p), a.drift,
         [&](uint32_t j, const Vec3f& dr, float, const float4& q) {
           if (type_of(q) != fluid) return;
           const float4 vr = d.velrho[j];

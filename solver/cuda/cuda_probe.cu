@@ -22,8 +22,8 @@ __global__ void probe_kernel(InteractionArgs a, const Vec3d* points, uint32_t co
   const Vec3d o = cell_origin(grid, c);
   const uint8_t fluid = uint8_t(ParticleType::Fluid);
   ShepardSums<float> s;
-  for_each_neighbour(
-      grid, a.cell_start, a.d.pos, c, Vec3f(x - o), walk_support2<float>(p),
+  for_each_neighbour_since_sort(
+      grid, a.cell_start, a.d.pos, c, Vec3f(x - o), walk_support2<float>(p), a.drift,
       [&](uint32_t j, const Vec3f&, float r2, const float4& q) {
         if (type_of(q) != fluid) return;
         s.add(p.kernel, p.kc, p.eos, sqrtf(r2), p.mass_fluid, a.d.velrho[j].w);

@@ -24,8 +24,8 @@ __global__ void __launch_bounds__(kBlock) shifting_kernel(ShiftingArgs a, double
   const bool has_boundmode = wall_has_boundmode(p.bound) && d.boundmode;
   const float4 vr = d.velrho[i];
   ShiftAccum acc;
-  for_each_neighbour(a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)), offset_of(qi),
-                     walk_support2<float>(p), [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
+  for_each_neighbour_since_sort(a.grid, a.cell_start, d.pos, cell_coord_of_index(a.grid, cell_index_of(qi)),
+                                offset_of(qi), walk_support2<float>(p), a.drift, [&](uint32_t j, const Vec3f& dr, float r2, const float4& q) {
                        if (j == i) return;
                        ShiftNeighbour nj;
                        nj.type = ParticleType(type_of(q));

@@ -12,6 +12,7 @@ struct ShiftingArgs {
   CellGrid grid;
   DeviceParticles d;
   const uint32_t* cell_start = nullptr;  // of the last sort (the corrector's neighbour list)
+  float drift = 0;                       // as InteractionArgs::drift
 };
 
 // For every active fluid particle: the shifting sums at its current (n+1/2) position and its

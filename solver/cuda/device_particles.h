@@ -63,6 +63,9 @@ struct InteractionArgs {
   DeviceParticles d;
   const uint32_t* cell_start = nullptr;  // CSR over cell keys 0..nc (nc: the flagged bucket)
   const uint8_t* cell_has_fluid = nullptr;  // 1 where a cell holds active fluid (this sort)
+  // How far any particle may have moved since the sort (m; 0 right after it): the cell walks
+  // widen by it (for_each_neighbour_since_sort) while the neighbour lists keep the sort.
+  float drift = 0;
   bool dt_all_particles = false;
   DeviceScalars* out = nullptr;
   // The interaction only: when set, it reads each particle's neighbour list (neighbour_list.cuh)

@@ -86,8 +86,8 @@ SPH_HD SPH_INLINE void for_each_list_entry(const CellGrid& build, const uint32_t
   const bool fluid = type_of(qi) == fluid_type;
   const Vec3f oi = offset_of(qi);
   const float csx = float(build.cell_size.x), csy = float(build.cell_size.y), csz = float(build.cell_size.z);
-  for_each_neighbour_pruned(
-      build, start, pos, cell_coord_of_index(build, cell_index_of(qi)), oi, support2,
+  for_each_neighbour_within(
+      build, start, pos, cell_coord_of_index(build, cell_index_of(qi)), oi, support2, build.reach, support2,
       [&](uint32_t j, const Vec3f& dr, float, const float4& q) {
         if (j == i || !(fluid || type_of(q) == fluid_type)) return;
         emit(list_entry(j, walk_cell_offset(oi.x, q.x, dr.x, csx), walk_cell_offset(oi.y, q.y, dr.y, csy),

@@ -25,16 +25,17 @@ SPH_HD SPH_INLINE float cell_gap(const CellGrid& g, int axis, int n, float o, in
   return lo > 0.f && !open_below ? lo : hi > 0.f && !open_above ? hi : 0.f;
 }
 
-// The stencil around the query (cell c, offset oi); Filtered: only the cells of seam class k
-// along the increment axis (cell_grid.h). Unfiltered, the plain walk with nothing added.
-// Prune: cells farther than sqrt(support2) from the query are not visited (the neighbour lists'
-// wider stencil, neighbour_list.cuh); the others in the same order.
+// The stencil of `reach` cells (g.reach where negative) around the query (cell c, offset oi);
+// Filtered: only the cells of seam class k along the increment axis (cell_grid.h). Unfiltered,
+// the plain walk with nothing added. Prune: cells farther than sqrt(prune2) from the query are
+// not visited (the wider stencils of for_each_neighbour_within); the others in the same order.
 template <bool Filtered, bool Prune = false, class Fn>
 SPH_HD SPH_INLINE void walk_seam_class(const CellGrid& g, const uint32_t* __restrict__ start,
                                        const float4* __restrict__ pos, const CellCoord& c, const Vec3f& oi,
-                                       float support2, Fn& fn, const uint8_t* fluid_cells, int k) {
+                                       float support2, Fn& fn, const uint8_t* fluid_cells, int k, int reach_or = -1,
+                                       float prune2 = 0.f) {
   const float csx = float(g.cell_size.x), csy = float(g.cell_size.y), csz = float(g.cell_size.z);
-  const int reach = g.reach, ylo = g.dim == 3 ? -reach : 0, yhi = g.dim == 3 ? reach : 0;
+  const int reach = reach_or < 0 ? g.reach : reach_or, ylo = g.dim == 3 ? -reach : 0, yhi = g.dim == 3 ? reach : 0;
   // Cells first..last (consecutive x) of row (ny, nz); the first lies kx cells from c along x.
   auto visit = [&](int first, int last, int kx, int ny, int nz, float ys, float zs) {
     const uint32_t base = uint32_t(g.index(first, ny, nz));
@@ -61,7 +62,7 @@ SPH_HD SPH_INLINE void walk_seam_class(const CellGrid& g, const uint32_t* __rest
     double unused;
     if (!g.neighbour_coord(c.z, oz, 2, nz, unused)) continue;
     const float gz = Prune ? cell_gap(g, 2, nz, oi.z, oz, csz) : 0.f;
-    if (Prune && gz * gz >= support2) continue;
+    if (Prune && gz * gz >= prune2) continue;
     const float zs = cell_shifted(oi.z, oz, csz);
     for (int oy = ylo; oy <= yhi; ++oy) {
       int ny = 0;
@@ -69,7 +70,7 @@ SPH_HD SPH_INLINE void walk_seam_class(const CellGrid& g, const uint32_t* __rest
       if (g.dim == 3 && !g.neighbour_coord(c.y, oy, 1, ny, sy)) continue;
       if (Filtered && !g.in_seam_class(1, sy, k)) continue;
       const float gy = Prune && g.dim == 3 ? cell_gap(g, 1, ny, oi.y, oy, csy) : 0.f;
-      if (Prune && gz * gz + gy * gy >= support2) continue;
+      if (Prune && gz * gz + gy * gy >= prune2) continue;
       const float ys = cell_shifted(oi.y, oy, csy);
       int first = -1, last = -1, kfirst = 0;
       for (int ox = -reach; ox <= reach; ++ox) {
@@ -78,7 +79,7 @@ SPH_HD SPH_INLINE void walk_seam_class(const CellGrid& g, const uint32_t* __rest
         if (!g.neighbour_coord(c.x, ox, 0, nx, sx)) continue;
         if (Prune) {
           const float gx = cell_gap(g, 0, nx, oi.x, ox, csx);
-          if (gz * gz + gy * gy + gx * gx >= support2) continue;
+          if (gz * gz + gy * gy + gx * gx >= prune2) continue;
         }
         if (Filtered && !g.in_seam_class(0, sx, k)) continue;
         if (first >= 0 && nx == last + 1) {
@@ -134,13 +135,36 @@ SPH_HD SPH_INLINE void for_each_neighbour(const CellGrid& g, const uint32_t* __r
   }
 }
 
-// The plain walk (no periodic increments) that skips the cells beyond the support: the neighbour
-// lists' build on its wider stencil (neighbour_list.cuh). The same calls as for_each_neighbour.
+// The plain walk (no periodic increments) on the stencil of `reach` cells, less the cells
+// farther than sqrt(prune2) from the query: the same calls as for_each_neighbour's, in its order,
+// for the j of the cells visited. The neighbour lists' build (neighbour_list.cuh: reach + 1,
+// pruned at 2h + skin) and for_each_neighbour_since_sort.
 template <class Fn>
-SPH_HD SPH_INLINE void for_each_neighbour_pruned(const CellGrid& g, const uint32_t* __restrict__ start,
+SPH_HD SPH_INLINE void for_each_neighbour_within(const CellGrid& g, const uint32_t* __restrict__ start,
                                                  const float4* __restrict__ pos, const CellCoord& c, const Vec3f& oi,
-                                                 float support2, Fn&& fn, const uint8_t* fluid_cells = nullptr) {
-  walk_seam_class<false, true>(g, start, pos, c, oi, support2, fn, fluid_cells, 0);
+                                                 float support2, int reach, float prune2, Fn&& fn,
+                                                 const uint8_t* fluid_cells = nullptr) {
+  walk_seam_class<false, true>(g, start, pos, c, oi, support2, fn, fluid_cells, 0, reach, prune2);
+}
+
+// for_each_neighbour over a cell list whose particles have moved by up to `drift` since its sort
+// (the neighbour lists keep one sort over several steps, cuda_backend.cu; drift below one cell):
+// with drift 0 for_each_neighbour itself; else the stencil one cell wider, less the cells
+// farther than sqrt(support2) + drift from the query, which holds every j within the support
+// now, so that the walkers other than the interaction (mDBC ghost nodes, probes, floating loads,
+// shifting, SPS) miss no pair. The order is the walk's on a fresh sort except where particles
+// changed cells. Only without periodic increments (the lists are not kept with them).
+template <class Fn>
+SPH_HD SPH_INLINE void for_each_neighbour_since_sort(const CellGrid& g, const uint32_t* __restrict__ start,
+                                                     const float4* __restrict__ pos, const CellCoord& c,
+                                                     const Vec3f& oi, float support2, float drift, Fn&& fn,
+                                                     const uint8_t* fluid_cells = nullptr) {
+  if (drift > 0.f && g.inc_axis < 0) {
+    const float r = sqrtf(support2) + drift;
+    for_each_neighbour_within(g, start, pos, c, oi, support2, g.reach + 1, r * r, fn, fluid_cells);
+  } else {
+    for_each_neighbour(g, start, pos, c, oi, support2, fn, fluid_cells);
+  }
 }
 
 }  // namespace sph

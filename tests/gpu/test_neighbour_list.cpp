@@ -3,12 +3,14 @@
 // 2h + skin of a brute-force search over all particles and their periodic images (fluid: every
 // other particle; boundary: fluid ones), with r_ij from the entry's offsets equal to x_i - x_j
 // within float rounding, and in the interaction walk's order: the entries within 2h are the
-// walk's pairs, one by one, with the same r_ij to the bit.
+// walk's pairs, one by one, with the same r_ij to the bit. And the walk of the other passes
+// between the lists' sorts (for_each_neighbour_since_sort) misses no pair after the particles moved.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <random>
 #include <vector>
 
 #include "common/case_description.h"
@@ -156,6 +158,60 @@ TEST_P(GpuNeighbourList, EntriesWithinTheSupportAreTheWalksPairsInItsOrder) {
     pairs += walk.size();
   }
   EXPECT_GT(pairs, 10 * w.cells.active_count());
+}
+
+// Between the lists' sorts the other walkers (mDBC ghost nodes, probes, ...) walk the old cell
+// list with for_each_neighbour_since_sort: after every particle moved by up to `drift` (half the
+// skin, its position kept relative to its sorted cell as the integrator keeps it), the walk finds
+// exactly the pairs within 2h of brute force at the new positions (fluid and boundary alike).
+TEST_P(GpuNeighbourList, WalkSinceTheSortFindsThePairsAfterTheParticlesMoved) {
+  WalkSetup w;
+  make_walk_setup(GetParam().grid, w);
+  if (HasFatalFailure()) return;
+  const double drift = 0.5 * GetParam().skin * w.support;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const size_t active = w.cells.active_count();
+  for (size_t k = 0; k < active; ++k) {
+    Vec3d d{u(rng), w.grid.dim == 3 ? u(rng) : 0.0, u(rng)};
+    while (norm(d) > 1) d = d * 0.5;
+    w.sorted[k] = w.sorted[k] + d * drift;
+    w.rel[k] = cell_position_same_cell(w.grid, w.rel[k], w.sorted[k]);
+  }
+  const double tol = 4.0 * 4.0 * w.support * 0x1p-24;
+  size_t pairs = 0, at_cutoff = 0;
+  for (size_t i = 0; i < active; i += 3) {
+    std::vector<Pair> expected = brute_force(w, i, active, w.support);
+    std::vector<bool> matched(expected.size(), false);
+    size_t found_pairs = 0;
+    const float4 qi = w.rel[i];
+    const bool fluid_i = type_of(qi) == uint8_t(ParticleType::Fluid);
+    for_each_neighbour_since_sort(
+        w.grid, w.start.data(), w.rel.data(), cell_coord_of_index(w.grid, cell_index_of(qi)), offset_of(qi),
+        float(w.support * w.support), float(drift), [&](uint32_t j, const Vec3f& dr, float, const float4& q) {
+          if (j == i || !(fluid_i || type_of(q) == uint8_t(ParticleType::Fluid))) return;
+          ++found_pairs;
+          for (size_t m = 0; m < expected.size(); ++m) {
+            if (matched[m] || expected[m].j != j) continue;
+            const Vec3d d = expected[m].dr - Vec3d(dr);
+            if (std::max({std::fabs(d.x), std::fabs(d.y), std::fabs(d.z)}) < tol) {
+              matched[m] = true;
+              return;
+            }
+          }
+          EXPECT_LT(std::fabs(norm(Vec3d(dr)) - w.support), tol) << "particle " << i << ": j = " << j << " walked";
+          ++at_cutoff;
+        });
+    for (size_t m = 0; m < expected.size(); ++m)
+      if (!matched[m]) {
+        ASSERT_LT(std::fabs(norm(expected[m].dr) - w.support), tol)
+            << "particle " << i << ": pair j = " << expected[m].j << " at r = " << norm(expected[m].dr) << " missed";
+        ++at_cutoff;
+      }
+    pairs += found_pairs;
+  }
+  EXPECT_GT(pairs, 10 * active / 3);
+  EXPECT_LE(at_cutoff, pairs / 10000);
 }
 
 INSTANTIATE_TEST_SUITE_P(Grids, GpuNeighbourList, ::testing::ValuesIn(kListCases));

@@ -168,15 +168,18 @@ class Backend {
   // particles the predictor flagged for exclusion take part as neighbours for that one stage
   // (integration skips them; the next build moves them out).
   virtual void refresh_neighbours() { build_neighbours(); }
-  // Neighbour lists with a skin (cuda/, BackendSetup::neighbour_list): build_neighbours() sorts and
-  // rebuilds them only when 2 x a bound on any particle's displacement since the last build
-  // (sum over the steps of (v_max + a_max dt) dt, v_max over all particles) may exceed the skin,
-  // or after particles were flagged, sorted out or uploaded; in between it does nothing and the
-  // interaction reads the lists, so it misses no pair within 2h. Everything else that walks
-  // cells (the mDBC ghost nodes, probes, floating loads, shifting, SPS) walks the cell list of
-  // the last sort: a pair it misses lies within that bound (at most half the skin) of 2h, like
-  // refresh_neighbours' pairs above; particles flagged since the sort stay there as
-  // neighbours (the integration skips them) until the next build, one step later.
+  // Neighbour lists with a skin (cuda/, BackendSetup::neighbour_list; docs/DESIGN.md section 4.6):
+  // build_neighbours() sorts and rebuilds them only when 2 x a bound on any particle's
+  // displacement since the last build (the sum over the steps of (v_max + a_max dt) dt, v_max
+  // over all particles, a_max with the body forces; + 0.1 dp a step with shifting), with half
+  // the last step's share added for the corrector's stage, may exceed the skin, or after particles
+  // were flagged, sorted out or uploaded; in between it does nothing, the particles keep their
+  // order, and the interaction reads the lists (every pair within 2h is in them). The other cell
+  // walks (mDBC ghost nodes, probes, floating loads, shifting, SPS) walk the cell list of the last
+  // sort on the stencil one cell wider, less the cells farther than 2h + the bound: they miss no
+  // pair either. Particles flagged since the sort stay in the lists and the cells as neighbours
+  // (the integration skips them, as the corrector above keeps them) until the next build, which
+  // the flag brings about one step later, and collect_excluded() (a snapshot) drops them earlier.
   virtual NeighbourListStats neighbour_list_stats() const { return {}; }
   // mDBC hook: ghost-node sums -> boundary density, boundmode, tangential velocity. `motions`
   // are the kinematics at the current time (wall acceleration for pressure cloning).

@@ -4,28 +4,16 @@
 #include <cstdio>
 #include <vector>
 
-#include "common/error.h"
-#include "solver/cpu/cell_list.h"
+#include "sorted_layout.h"
 
 namespace sph::bench {
 
 ListStats count_list_entries(const CaseDescription& cd, const ParticleArrays& p, double skin) {
-  const Parameters& par = cd.parameters;
   const double support = 2 * cd.constants.h, radius = support * (1 + skin);
-  bool ok = true;
-  const CellGrid grid =
-      make_cell_grid(par.domain_min, par.domain_max, radius, cd.constants.dim, par.periodic_x, par.periodic_y, ok);
-  if (!ok) fail("count_list_entries: a periodic axis shorter than 2h + skin");
-  CellList cells;
-  cells.build(grid, p.pos.data(), nullptr, p.size());
-  const std::vector<uint32_t>& order = cells.order();
-  const size_t n = cells.active_count();
-  std::vector<Vec3d> pos(order.size());
-  std::vector<uint8_t> fluid(order.size());
-  for (size_t k = 0; k < order.size(); ++k) {
-    pos[k] = p.pos[order[k]];
-    fluid[k] = p.type[order[k]] == uint8_t(ParticleType::Fluid);
-  }
+  const SortedLayout L = sorted_layout(cd, p, "count_list_entries", 1, radius);
+  const std::vector<Vec3d>& pos = L.pos;
+  const std::vector<uint8_t>& fluid = L.fluid;
+  const size_t n = pos.size();
   uint64_t entries = 0, pairs = 0;
   uint32_t longest = 0;
   const long long nn = (long long)n;
@@ -33,7 +21,7 @@ ListStats count_list_entries(const CaseDescription& cd, const ParticleArrays& p,
   for (long long q = 0; q < nn; ++q) {
     const uint32_t i = uint32_t(q);
     uint32_t count = 0;
-    cells.for_each_neighbour(pos[i], pos.data(), radius * radius, [&](uint32_t j, const Vec3d&, double r2) {
+    L.cells.for_each_neighbour(pos[i], pos.data(), radius * radius, [&](uint32_t j, const Vec3d&, double r2) {
       if (j == i || !(fluid[i] || fluid[j])) return;
       ++count;
       pairs += r2 < support * support;
@@ -41,13 +29,7 @@ ListStats count_list_entries(const CaseDescription& cd, const ParticleArrays& p,
     entries += count;
     longest = std::max(longest, count);
   }
-  ListStats s;
-  s.skin = skin;
-  s.particles = n;
-  s.entries = entries;
-  s.pairs_2h = pairs;
-  s.max_entries = longest;
-  return s;
+  return ListStats{skin, n, entries, pairs, longest};
 }
 
 void write_list_stats(std::ostream& os, const ListStats& s) {

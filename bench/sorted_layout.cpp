@@ -4,14 +4,15 @@
 
 namespace sph::bench {
 
-SortedLayout sorted_layout(const CaseDescription& cd, const ParticleArrays& p, const char* who, int reach) {
+SortedLayout sorted_layout(const CaseDescription& cd, const ParticleArrays& p, const char* who, int reach,
+                           double support) {
   const Parameters& par = cd.parameters;
-  const double support = 2 * cd.constants.h;
+  if (!(support > 0)) support = 2 * cd.constants.h;
   bool ok = true;
   SortedLayout L;
   L.grid = make_cell_grid(par.domain_min, par.domain_max, support, cd.constants.dim, par.periodic_x, par.periodic_y, ok,
                           reach);
-  if (!ok) fail(who, ": a periodic axis shorter than one kernel support");
+  if (!ok) fail(who, ": a periodic axis shorter than the support (", support, " m)");
   L.support2 = support * support;
   L.cells.build(L.grid, p.pos.data(), nullptr, p.size());
   const size_t n = L.cells.active_count();

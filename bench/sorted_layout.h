@@ -20,8 +20,10 @@ struct SortedLayout {
 };
 
 // Cells of 2h / reach over the case's domain (reach 1: the CPU's and the 2D GPU's; 2: the 3D
-// GPU's); `who` names the caller in the error for a periodic axis shorter than one kernel support.
-SortedLayout sorted_layout(const CaseDescription& cd, const ParticleArrays& p, const char* who, int reach = 1);
+// GPU's), or of support / reach for another support (> 0: a neighbour list's 2h + skin); `who`
+// names the caller in the error for a periodic axis shorter than the support.
+SortedLayout sorted_layout(const CaseDescription& cd, const ParticleArrays& p, const char* who, int reach = 1,
+                           double support = 0);
 
 // The DBC pass's pairs: j != i within 2h, a boundary i with fluid j only.
 inline bool dbc_pass_accepts(const SortedLayout& L, uint32_t i, uint32_t j, const Vec3d& dr) {

@@ -357,7 +357,7 @@ void CudaBackend::upload(const ParticleArrays& p) {
   n_ = uint32_t(n);
   corrector_stage_next_ = false;
   list_on_ = list_allowed_;
-  list_valid_ = false;
+  list_valid_ = rebuild_due_ = false;
   drift_bound_ = last_increment_ = speed_all_ = max_ace_ = 0;
   if (list_on_ && n >= kListMaxParticles) {
     refuse_lists("the case has " + std::to_string(n) + " particles, the lists index at most 2^" +
@@ -555,7 +555,7 @@ void CudaBackend::build_neighbours() {
 // Two particles approach each other by at most twice the bound; the look-ahead of half the last
 // step covers the Symplectic corrector's interaction, half a step on.
 bool CudaBackend::lists_current() const {
-  return list_on_ && list_valid_ && 2.0 * (drift_bound_ + 0.5 * last_increment_) <= skin_;
+  return list_on_ && list_valid_ && !rebuild_due_ && 2.0 * (drift_bound_ + 0.5 * last_increment_) <= skin_;
 }
 
 void CudaBackend::refuse_lists(const std::string& why) {
@@ -588,6 +588,7 @@ void CudaBackend::build_lists() {
     if (t.max_count <= b.rows) {
       list_stride_ = b.stride;
       list_valid_ = true;
+      rebuild_due_ = false;
       drift_bound_ = last_increment_ = 0;
       ++list_stats_.rebuilds;
       list_entry_means_ += n_ ? double(t.entries) / double(n_) : 0.0;
@@ -705,7 +706,7 @@ InteractionResult CudaBackend::interact() {
   // The lists' inputs; particles flagged since the last sort are dropped by the next build.
   speed_all_ = std::sqrt(double(float_of(s.max_speed2_all)));
   max_ace_ = r.reductions.max_ace;
-  if (s.newly_flagged) list_valid_ = false;
+  if (s.newly_flagged) rebuild_due_ = true;  // the lists serve on until then
   cuda_check(cudaMemsetAsync(reinterpret_cast<char*>(dev) + kStageScalarBytes, 0,
                              sizeof(DeviceScalars) - kStageScalarBytes, stream_),
              "cudaMemsetAsync");

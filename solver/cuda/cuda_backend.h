@@ -141,8 +141,10 @@ class CudaBackend final : public Backend {
   uint32_t active_ = 0;
 
   // Neighbour lists: allowed by setup() (mode, grid, skin), on for this upload (the particle
-  // count fits; off again when memory does not), valid while no sort reordered the particles.
-  bool list_allowed_ = false, list_on_ = false, list_valid_ = false;
+  // count fits; off again when memory does not), valid while no sort reordered the particles
+  // (they and the cell list then serve, the walks widened by the drift), due for a rebuild at
+  // the next build_neighbours() once particles were flagged.
+  bool list_allowed_ = false, list_on_ = false, list_valid_ = false, rebuild_due_ = false;
   CellGrid list_grid_;        // the grid with the stencil one cell wider
   float list_support2_ = 0;   // (2h + skin)^2
   double skin_ = 0;           // m

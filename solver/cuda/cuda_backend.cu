@@ -684,8 +684,8 @@ InteractionResult CudaBackend::interact() {
   time_end();
   if (corrector_stage_next_) {
     // The corrector's interaction: its reductions choose no dt, and particles the predictor
-    // flagged sit in the flagged bucket (no cell, skipped by the corrector) until the next
-    // stage's interaction reports them. So no sync here: one device->host sync per step.
+    // flagged are skipped by the corrector until a sort puts them in the flagged bucket and
+    // the interaction after it reports them. So no sync here: one device->host sync per step.
     corrector_stage_next_ = false;
     return InteractionResult{};
   }

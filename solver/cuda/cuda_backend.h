@@ -8,6 +8,13 @@
 // reductions and flagged = 0: particles flagged by the predictor stay in the flagged bucket
 // (in no cell, skipped by the corrector) and are reported by the next step's first
 // interaction, or collected by the next snapshot, half a step later than on the CPU.
+//
+// Neighbour lists (neighbour_list.cuh, docs/DESIGN.md section 4.6): where they are on,
+// build_neighbours() sorts and rebuilds them only when the displacement bound, a flag or a
+// partition asks for it; in between the particles keep their order and cells, the interaction
+// reads the lists, the other walks widen by the bound (for_each_neighbour_since_sort), and a
+// particle flagged since the sort stays in its cell, not integrated, until the rebuild that the
+// next synced interaction schedules puts it in the flagged bucket (a step later than without).
 #include <cuda_runtime.h>
 
 #include <string>

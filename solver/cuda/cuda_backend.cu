@@ -253,6 +253,7 @@ void CudaBackend::setup(const BackendSetup& s) {
   grid_ = backend_cell_grid(p, gpu_cell_reach(p.dim));
   list_allowed_ = list_on_ = list_valid_ = false;
   if (s.neighbour_list != NeighbourListMode::Off) {
+    if (!(s.list_skin > 0)) fail("the neighbour lists' skin must be a positive fraction of 2h, got ", s.list_skin);
     const double support = 2.0 * double(p.h);
     skin_ = s.list_skin * support;
     list_grid_ = list_build_grid(grid_);

@@ -53,6 +53,21 @@ if(SPH_ENABLE_CUDA)
   endif()
 endif()
 
+# MPI is optional: found => `mpirun -np N solve` runs one case on N ranks (docs/DESIGN.md
+# section 7.8). Off (or not found), solve is one rank as before and nothing needs MPI; the CUDA
+# backend never does.
+option(SPH_ENABLE_MPI "Build solve with MPI domain decomposition when MPI is found" ON)
+set(SPH_HAVE_MPI OFF)
+if(SPH_ENABLE_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(SPH_HAVE_MPI ON)
+    message(STATUS "sph: MPI enabled (${MPI_CXX_LIBRARY_VERSION_STRING})")
+  else()
+    message(STATUS "sph: MPI not found, one rank only")
+  endif()
+endif()
+
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 CONFIG QUIET)

@@ -9,6 +9,8 @@ add_library(sph_solver STATIC
   cpu/cpu_mdbc.cpp
   cpu/cpu_probe.cpp
   cpu/cpu_shifting.cpp
+  mpi/particle_record.cpp
+  mpi/slab_decomposition.cpp
   run/health_monitor.cpp
   run/health_report.cpp
   run/integrator.cpp
@@ -30,6 +32,13 @@ target_include_directories(sph_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sph_solver PUBLIC sph_common OpenMP::OpenMP_CXX)
 # -fno-math-errno: sqrtf becomes one instruction (errno is never read).
 target_compile_options(sph_solver PRIVATE -Wall -Wextra -fno-math-errno)
+
+# Several ranks (docs/DESIGN.md section 7.8): the exchanges through MPI, when the build has it.
+if(SPH_HAVE_MPI)
+  target_sources(sph_solver PRIVATE mpi/communicator.cpp mpi/distributed_backend.cpp)
+  target_compile_definitions(sph_solver PUBLIC SPH_HAVE_MPI)
+  target_link_libraries(sph_solver PUBLIC MPI::MPI_CXX)
+endif()
 
 # The CUDA backend (solver/cuda/, its own CMakeLists.txt) defines sph_solver_cuda with
 # make_cuda_backend() and cuda_backend_device_present().

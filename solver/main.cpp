@@ -1,6 +1,8 @@
 // solve: the command line only; the time loop is solver/run/simulation.cpp.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
+#include <thread>
 #include <exception>
 #include <sstream>
 #include <string>
@@ -9,6 +11,7 @@
 #include "common/cli_values.h"
 #include "common/error.h"
 #include "common/xml_util.h"
+#include "solver/mpi/communicator.h"
 #include "solver/run/health_report.h"
 #include "solver/run/simulation.h"
 
@@ -19,9 +22,25 @@ void print_error_lines(const char* what) {
   for (std::string line; std::getline(lines, line);) std::fprintf(stderr, "solve: error: %s\n", line.c_str());
 }
 
+// An error on several MPI ranks: rank 0 reports it and ends the run; another rank waits a moment
+// first, so that an error every rank meets (bad input) is printed once, by rank 0, while one
+// only it meets is still printed (rank 0 then waits in a collective call) before it ends all.
+int end_with(int code, const char* what, bool internal) {
+  const int rank = sph::mpi::world_rank(), ranks = sph::mpi::world_size();
+  if (ranks > 1 && rank > 0) std::this_thread::sleep_for(std::chrono::seconds(2));
+  if (internal) std::fprintf(stderr, "solve: internal error: %s\n", what);
+  else print_error_lines(what);
+  if (ranks > 1) {
+    std::fflush(stderr);
+    sph::mpi::abort_all(code);
+  }
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const sph::mpi::Session mpi_session(argc, argv);  // MPI_Init under mpirun only
   sph::RunOptions opt;
   std::vector<std::string> positional;
   CLI::App app{
@@ -29,6 +48,8 @@ int main(int argc, char** argv) {
       "SlipMode ask, or --boundary; Symplectic or Verlet; CPU or CUDA backend).\n"
       "  solve CASEDIR/CASE OUTDIR [options]       run the case CASEDIR/CASE.xml made by gencase\n"
       "  solve --restart OUTDIR/Part_NNNN [CASEDIR/CASE] OUTDIR2   continue a run from a snapshot\n"
+      "  mpirun -np N solve CASEDIR/CASE OUTDIR [options]   one case on N MPI ranks (CPU backend; slabs, halo\n"
+      "                                            exchange; one set of output files; see solver/README.md)\n"
       "Writes OUTDIR/case.xml, Part_NNNN.bin every TimeOut (and every DT of --tout-window), runlog.csv,\n"
       "excluded.csv, and with --probe probes.csv (pressure at points at the start of every --probe-every-th step).\n"
       "The case's values are checked first, as gencase checks them (docs/FORMATS.md): each refused value exits 1\n"
@@ -87,6 +108,11 @@ int main(int argc, char** argv) {
   app.add_option("--list-skin", list_skin,
                  "the neighbour lists' skin as a fraction of 2h (default 0.15; at most 0.5 in 3D, 1 in 2D: one "
                  "cell): a wider skin rebuilds less often and holds more entries per particle");
+  app.add_option("--slab-cuts", opt.slab_cuts,
+                 "X1,X2,...: under mpirun -np N, the N - 1 slab bounds (m) along the slab axis (the longest "
+                 "non-periodic axis of the fluid's bounding box), fixed for the run (default: balanced by "
+                 "particle count and rebalanced as the fluid moves)")
+      ->delimiter(',');
   app.add_flag("--quiet", opt.quiet, "no progress line or summary");
   try {
     app.parse(argc, argv);
@@ -123,15 +149,12 @@ int main(int argc, char** argv) {
     const sph::RunSummary s = sph::run_simulation(opt);
     if (s.signal) return 128 + s.signal;  // 130 SIGINT, 143 SIGTERM: stopped early, final snapshot written
   } catch (const sph::HealthError& e) {
-    print_error_lines(e.what());
-    return 4;
+    return end_with(4, e.what(), false);
   } catch (const sph::Error& e) {
     // One line per failure (the case validation reports every value it refuses).
-    print_error_lines(e.what());
-    return 1;
+    return end_with(1, e.what(), false);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "solve: internal error: %s\n", e.what());
-    return 3;
+    return end_with(3, e.what(), true);
   }
   return 0;
 }

@@ -23,7 +23,7 @@ if(SPH_BUILD_GENCASE)
   list(APPEND parts gencase)
 endif()
 if(SPH_BUILD_SOLVER)
-  list(APPEND parts solver mdbc gpu bench)
+  list(APPEND parts solver mdbc gpu bench mpi)
   if(SPH_BUILD_GENCASE)
     list(APPEND parts mdbc_e2e similarity waves floating)  # gencase -> solve
   endif()

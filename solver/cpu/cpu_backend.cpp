@@ -55,6 +55,7 @@ void CpuBackend::upload(const ParticleArrays& p) {
   vel_ = p.vel;
   rho_ = p.rho;
   excl_.assign(n, kExclNone);
+  halo_.clear();
   pos_pre_ = pos_;
   vel_pre_ = p.vel_prev.size() == n ? p.vel_prev : p.vel;
   rho_pre_ = p.rho_prev.size() == n ? p.rho_prev : p.rho;
@@ -77,10 +78,36 @@ void CpuBackend::upload(const ParticleArrays& p) {
     if (type_[i] == uint8_t(ParticleType::Fluid)) flag_fluid(i);
 }
 
+void CpuBackend::upload_with_halo(const ParticleArrays& p, size_t owned_count) {
+  upload(p);
+  halo_.assign(p.size(), 0);
+  std::fill(halo_.begin() + std::ptrdiff_t(owned_count), halo_.end(), uint8_t(1));
+}
+
+CpuBackend::HaloState CpuBackend::halo_state(size_t i) const {
+  HaloState s;
+  s.pos = pos_[i];
+  s.vel = vel_[i];
+  s.rho = rho_[i];
+  s.excl = excl_[i];
+  if (!boundmode_.empty()) s.boundmode = boundmode_[i];
+  if (!vel_visc_.empty()) s.vel_visc = vel_visc_[i];
+  return s;
+}
+
+void CpuBackend::set_halo_state(size_t i, const HaloState& s) {
+  pos_[i] = s.pos;
+  vel_[i] = s.vel;
+  rho_[i] = s.rho;
+  excl_[i] = s.excl;
+  if (!boundmode_.empty()) boundmode_[i] = s.boundmode;
+  if (!vel_visc_.empty()) vel_visc_[i] = s.vel_visc;
+}
+
 void CpuBackend::download(ParticleArrays& p) {
   Stopwatch sw(timings_.transfer);
   size_t count = 0;
-  for (uint8_t e : excl_) count += e == kExclNone;
+  for (size_t i = 0; i < id_.size(); ++i) count += excl_[i] == kExclNone && !is_halo(i);
   const bool verlet = setup_.algorithm == StepAlgorithm::Verlet;
   p = ParticleArrays{};
   p.resize(count, !normal_.empty());
@@ -92,7 +119,7 @@ void CpuBackend::download(ParticleArrays& p) {
   }
   size_t k = 0;
   for (size_t i = 0; i < id_.size(); ++i) {
-    if (excl_[i] != kExclNone) continue;
+    if (excl_[i] != kExclNone || is_halo(i)) continue;
     p.id[k] = id_[i];
     p.pos[k] = pos_[i];
     p.vel[k] = vel_[i];
@@ -125,6 +152,7 @@ void CpuBackend::permute(const std::vector<uint32_t>& order) {
   gather(vel_, order, tf3);
   gather(rho_, order, tf);
   gather(excl_, order, tb);
+  gather(halo_, order, tb);
   gather(pos_pre_, order, td);
   gather(vel_pre_, order, tf3);
   gather(rho_pre_, order, tf);
@@ -164,7 +192,8 @@ bool CpuBackend::boundmode_counts(uint64_t (&counts)[kBoundModeCount]) const {
   if (boundmode_.empty()) return false;
   for (auto& c : counts) c = 0;
   for (size_t i = 0; i < boundmode_.size(); ++i)
-    if (type_[i] != uint8_t(ParticleType::Fluid) && excl_[i] == kExclNone && boundmode_[i] < kBoundModeCount)
+    if (type_[i] != uint8_t(ParticleType::Fluid) && excl_[i] == kExclNone && !is_halo(i) &&
+        boundmode_[i] < kBoundModeCount)
       ++counts[boundmode_[i]];
   return true;
 }
@@ -187,7 +216,7 @@ void CpuBackend::move_boundaries(const MotionStep* motions, int motion_count) {
   const size_t n = id_.size();
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
-    if (type_[i] != uint8_t(ParticleType::Moving)) continue;
+    if (type_[i] != uint8_t(ParticleType::Moving) || is_halo(i)) continue;
     const int slot = motion_slot(i);
     if (slot < 0 || slot >= motion_count) continue;
     // Wrapped into the period, as the fluid is (a wall sliding along a periodic axis leaves it;
@@ -217,7 +246,7 @@ void CpuBackend::for_each_kept_particle(Fn&& fn) {
   const size_t n = id_.size();
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i)
-    if (excl_[i] == kExclNone) fn(i, type_[i] == uint8_t(ParticleType::Fluid));
+    if (excl_[i] == kExclNone && !is_halo(i)) fn(i, type_[i] == uint8_t(ParticleType::Fluid));
 }
 
 void CpuBackend::symplectic_predictor(double dt, const MotionStep* motions, int motion_count) {
@@ -283,6 +312,7 @@ HealthSums CpuBackend::health_sums() {
   const int64_t n = int64_t(id_.size());
 #pragma omp parallel for reduction(+ : nonfinite, kinetic)
   for (int64_t i = 0; i < n; ++i) {
+    if (is_halo(size_t(i))) continue;
     const Vec3d& x = pos_[i];
     const Vec3f& v = vel_[i];
     if (!all_finite<double>(x.x, x.y, x.z, v.x, v.y, v.z, rho_[i])) {
@@ -305,6 +335,7 @@ uint64_t CpuBackend::collect_excluded(std::vector<ExcludedParticle>& out) {
       keep.push_back(uint32_t(i));
       continue;
     }
+    if (is_halo(i)) continue;  // its owner reports it
     ExcludedParticle e;
     e.id = id_[i];
     e.mk = mk_[i];
@@ -315,7 +346,7 @@ uint64_t CpuBackend::collect_excluded(std::vector<ExcludedParticle>& out) {
     out.push_back(e);
     ++removed;
   }
-  if (removed) permute(keep);
+  if (keep.size() < id_.size()) permute(keep);
   return removed;
 }
 

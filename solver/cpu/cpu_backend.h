@@ -49,6 +49,22 @@ class CpuBackend final : public Backend {
   const std::vector<Vec3f>& normals() const { return normal_; }
   const std::vector<uint8_t>& boundmodes() const { return boundmode_; }
   const std::vector<Vec3f>& tangential_velocities() const { return vel_visc_; }
+  const std::vector<uint32_t>& ids() const { return id_; }
+
+  // Several ranks (solver/mpi/distributed_backend.h, docs/DESIGN.md section 7.8): particles
+  // [owned_count, p.size()) are halo copies of other ranks' particles. They are neighbours in the
+  // walks only: not integrated, downloaded, counted, checked or reported as excluded.
+  void upload_with_halo(const ParticleArrays& p, size_t owned_count);
+  bool is_halo(size_t i) const { return !halo_.empty() && halo_[i]; }
+  // What a halo copy takes from its owner between two exchanges (the halo refresh).
+  struct HaloState {
+    Vec3d pos;
+    Vec3f vel, vel_visc;
+    float rho = 0;
+    uint8_t excl = 0, boundmode = 0;
+  };
+  HaloState halo_state(size_t i) const;
+  void set_halo_state(size_t i, const HaloState& s);
 
  private:
   template <class O>
@@ -85,6 +101,7 @@ class CpuBackend final : public Backend {
   std::vector<Vec3f> vel_;
   std::vector<float> rho_;
   std::vector<uint8_t> excl_;
+  std::vector<uint8_t> halo_;    // several ranks: 1 for a halo copy (empty on one rank)
   std::vector<Vec3d> pos_pre_;   // Symplectic: x^n
   std::vector<Vec3f> vel_pre_;   // Symplectic: v^n; Verlet: v^{n-1}
   std::vector<float> rho_pre_;   // Symplectic: rho^n; Verlet: rho^{n-1}

@@ -54,6 +54,7 @@ InteractionResult CpuBackend::interact_impl() {
   double max_ace2 = 0, max_vel2 = 0, max_visc = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : max_ace2, max_vel2, max_visc)
   for (size_t i = 0; i < n; ++i) {
+    if (is_halo(i)) continue;  // several ranks: its owner computes it
     if (type_[i] == uint8_t(ParticleType::Fluid)) {
       const SelfData si = src.self(uint32_t(i));
       FluidAccum a;
@@ -88,6 +89,7 @@ InteractionResult CpuBackend::interact_impl() {
   r.reductions.max_vel = std::sqrt(max_vel2);
   r.reductions.max_visc = max_visc;
   r.flagged = id_.size() - n;
+  for (size_t i = n; i < id_.size(); ++i) r.flagged -= is_halo(i);  // a flagged halo copy: its owner counts it
   return r;
 }
 

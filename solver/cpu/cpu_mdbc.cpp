@@ -22,7 +22,7 @@ void CpuBackend::mdbc_pass(const MotionStep* motions, int motion_count) {
   const uint8_t fluid = uint8_t(ParticleType::Fluid);
 #pragma omp parallel for schedule(dynamic, 256)
   for (size_t i = 0; i < n; ++i) {
-    if (type_[i] == fluid) continue;
+    if (type_[i] == fluid || is_halo(i)) continue;  // a halo copy takes its owner's correction
     const Vec3f nb = normal_[i];
     if (!wall_has_normal(nb)) {  // stays DBC
       boundmode_[i] = kBoundModeDbc;

@@ -25,14 +25,17 @@ std::string snapshot_path(const std::string& out_dir, int part) {
   return (fs::path(out_dir) / name).string();
 }
 
-RunOutput::RunOutput(std::string out_dir) : dir_(std::move(out_dir)) {
+RunOutput::RunOutput(std::string out_dir, bool writes) : dir_(std::move(out_dir)), writes_(writes) {
+  if (!writes_) return;
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec || !fs::is_directory(dir_)) fail(dir_, ": cannot create the output directory (", ec.message(), ")");
 }
 
 
-void RunOutput::write_case(const CaseDescription& cd) { write_case_xml((fs::path(dir_) / "case.xml").string(), cd); }
+void RunOutput::write_case(const CaseDescription& cd) {
+  if (writes_) write_case_xml((fs::path(dir_) / "case.xml").string(), cd);
+}
 
 void filter_csv(const fs::path& src, const fs::path& dst, const char* header, int col, double limit) {
   std::vector<std::string> keep;
@@ -49,6 +52,7 @@ void filter_csv(const fs::path& src, const fs::path& dst, const char* header, in
 }
 
 void RunOutput::open_logs(const std::string* from_dir, uint64_t restart_step, double restart_time) {
+  if (!writes_) return;
   const fs::path runlog = fs::path(dir_) / "runlog.csv", excl = fs::path(dir_) / "excluded.csv";
   if (from_dir) {
     filter_csv(fs::path(*from_dir) / "runlog.csv", runlog, kRunlogHeader, 0, double(restart_step));
@@ -68,6 +72,7 @@ void RunOutput::open_logs(const std::string* from_dir, uint64_t restart_step, do
 }
 
 void RunOutput::log_step(const LogRow& r) {
+  if (!writes_) return;
   std::FILE* f = runlog_->get();
   std::fprintf(f, "%" PRIu64 ",%.17g,%.9g,%s,%" PRIu64 ",%.4f,%" PRIu64 ",%.6g,%.6g,%.6g", r.step, r.time,
                r.dt, r.dt_limiter, r.excluded, r.walltime, r.fluid, r.red.max_ace, r.red.max_vel, r.red.max_visc);
@@ -79,6 +84,7 @@ void RunOutput::log_step(const LogRow& r) {
 }
 
 void RunOutput::log_excluded(const std::vector<ExcludedParticle>& e, size_t first, double time) {
+  if (!writes_) return;
   std::FILE* f = excluded_->get();
   for (size_t k = first; k < e.size(); ++k) {
     const ExcludedParticle& x = e[k];
@@ -90,6 +96,7 @@ void RunOutput::log_excluded(const std::vector<ExcludedParticle>& e, size_t firs
 }
 
 void RunOutput::write_snapshot(int part, const SnapshotInfo& info, ParticleArrays p) const {
+  if (!writes_) return;
   ParticleFile f;
   f.info = info;
   f.info.part = part;
@@ -98,6 +105,7 @@ void RunOutput::write_snapshot(int part, const SnapshotInfo& info, ParticleArray
 }
 
 void RunOutput::log_boundmode(int part, double time, const uint64_t (&c)[kBoundModeCount]) {
+  if (!writes_) return;
   if (!boundmode_) {
     const fs::path path = fs::path(dir_) / "boundmode.csv";
     const bool fresh = !fs::exists(path) || fs::file_size(path) == 0;

@@ -36,7 +36,9 @@ void filter_csv(const std::filesystem::path& src, const std::filesystem::path& d
 
 class RunOutput {
  public:
-  explicit RunOutput(std::string out_dir);
+  // `writes` false (the ranks but the first of a run on several MPI ranks): every call does
+  // nothing, so that one rank writes OUTDIR.
+  explicit RunOutput(std::string out_dir, bool writes = true);
 
   const std::string& dir() const { return dir_; }
   void write_case(const CaseDescription& cd);
@@ -54,6 +56,7 @@ class RunOutput {
 
  private:
   std::string dir_;
+  bool writes_;
   std::unique_ptr<AppendFile> runlog_, excluded_, boundmode_;
 };
 

@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "common/particle_file.h"
 #include "solver/backend.h"
+#include "solver/mpi/communicator.h"
 #include "solver/physics/walls.h"
 #include "solver/run/health_monitor.h"
 #include "solver/run/health_report.h"
@@ -26,6 +27,9 @@
 #include "solver/run/floating_log.h"
 #include "solver/run/restart_check.h"
 #include "solver/run/snapshot_writer.h"
+#if defined(SPH_HAVE_MPI)
+#include "solver/mpi/distributed_backend.h"
+#endif
 
 namespace sph {
 
@@ -150,7 +154,7 @@ void validate(const Loaded& l, const CaseOrigin& origin) {
     fail(origin.file, ": the case has no fluid particles: nothing for solve to simulate (gencase writes such cases, "
          "as GenCase does; this solver has no inlets to fill them)");
   for (const std::string& w : validate_case(l.cd, origin, l.restart ? nullptr : &l.pf.particles))
-    std::fprintf(stderr, "solve: warning: %s\n", w.c_str());
+    if (mpi::world_rank() == 0) std::fprintf(stderr, "solve: warning: %s\n", w.c_str());
 }
 
 void check_probe_options(const RunOptions& opt) {
@@ -167,6 +171,9 @@ void check_probe_options(const RunOptions& opt) {
   // At most one cell of the GPU's grid (h in 3D, 2h in 2D; the backend checks the grid's cells).
   if (opt.list_skin && !(*opt.list_skin > 0 && *opt.list_skin <= 1))
     fail("--list-skin: expected a fraction of 2h in (0, 1] (0.5 at most in 3D), got ", *opt.list_skin);
+  if (mpi::world_size() > 1 && !opt.probes.empty())
+    fail("--probe: not supported on several MPI ranks yet (", mpi::world_size(), " ranks); run on one rank");
+  if (mpi::world_size() == 1 && !opt.slab_cuts.empty()) fail("--slab-cuts: only for a run on several MPI ranks");
 }
 
 // ---- Set up.
@@ -263,7 +270,18 @@ void print_start(const RunOptions& opt, const Loaded& l, const Walls& walls, con
 
 std::unique_ptr<Backend> set_up_backend(const RunOptions& opt, const CaseDescription& cd, BoundModel bmodel,
                                         const MotionDriver& motion) {
-  std::unique_ptr<Backend> b = make_backend(device_kind(opt));
+  const DeviceKind kind = device_kind(opt);
+  std::unique_ptr<Backend> b;
+  if (mpi::world_size() > 1) {
+#if defined(SPH_HAVE_MPI)
+    if (kind == DeviceKind::Gpu)
+      fail("several MPI ranks (", mpi::world_size(), "): the GPU backend runs on one rank only for now; use "
+           "--device cpu (docs/DESIGN.md section 7.8)");
+    b = mpi::make_distributed_backend(opt.slab_cuts);
+#endif
+  } else {
+    b = make_backend(kind);
+  }
   b->setup(backend_setup(opt, cd, bmodel, motion));
   return b;
 }
@@ -286,7 +304,7 @@ class Run {
         par_(l.cd.parameters),
         motion_(l.cd),
         backend_(set_up_backend(opt, l.cd, walls.model, motion_)),
-        out_(opt.out_dir),
+        out_(opt.out_dir, mpi::world_rank() == 0),
         writer_(out_),
         fluid0_(l.cd.count_of(ParticleType::Fluid)),
         time_(l.pf.info.time),
@@ -559,7 +577,11 @@ RunSummary Run::summary(uint64_t step0) const {
 
 }  // namespace
 
-RunSummary run_simulation(const RunOptions& opt) {
+RunSummary run_simulation(const RunOptions& options) {
+  // Several MPI ranks: the first prints and writes (RunOutput), the others run quietly.
+  const bool root = mpi::world_rank() == 0;
+  RunOptions opt = options;
+  if (!root) opt.quiet = true;
   check_probe_options(opt);
   Loaded l = load(opt);
   CaseOrigin origin{l.case_file, {}};
@@ -568,7 +590,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   if (l.restart) {
     const std::string given = opt.case_path.empty() ? std::string() : with_suffix(opt.case_path, ".xml");
     const std::string w = check_snapshot_belongs(l.snapshot, l.pf, l.case_file, l.cd, given);
-    if (!w.empty()) std::fprintf(stderr, "solve: warning: %s\n", w.c_str());
+    if (!w.empty() && root) std::fprintf(stderr, "solve: warning: %s\n", w.c_str());
   }
   const OutputSchedule schedule(l.cd.parameters.time_out, opt.tout_window);
   const double tmax = l.cd.parameters.time_max, eps = schedule.eps();
@@ -579,7 +601,7 @@ RunSummary run_simulation(const RunOptions& opt) {
   double next_out = schedule.next_after(run.time());
   const InterruptGuard interrupts;
   while (run.time() < tmax - eps && (opt.max_steps == 0 || run.step() - step0 < opt.max_steps) &&
-         !InterruptGuard::received()) {
+         !mpi::max_over_ranks(InterruptGuard::received())) {
     run.advance();
     if (run.time() >= next_out - eps) {
       run.next_snapshot();
@@ -587,11 +609,11 @@ RunSummary run_simulation(const RunOptions& opt) {
     }
     run.show_progress();
   }
-  const int stopped_by = InterruptGuard::received();  // one during finish() lets it complete
+  const int stopped_by = mpi::max_over_ranks(InterruptGuard::received());  // one during finish() lets it complete
   run.finish();
   RunSummary s = run.summary(step0);
   s.signal = stopped_by;
-  if (s.signal) {
+  if (s.signal && root) {
     const std::string snap = snapshot_path(opt.out_dir, s.last_part);
     std::fprintf(stderr, "solve: %s received: stopped after step %llu at t = %.9g s; final snapshot %s; continue "
                  "with: solve --restart %s %s\n", signal_name(s.signal), (unsigned long long)s.total_steps,

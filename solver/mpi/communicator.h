@@ -1,0 +1,91 @@
+#pragma once
+// The ranks of a run (docs/DESIGN.md section 7.8). In a build without MPI (SPH_HAVE_MPI not
+// defined), or when solve was not started by mpirun, this process is rank 0 of 1 and nothing
+// here calls MPI.
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#if defined(SPH_HAVE_MPI)
+#include <mpi.h>
+#endif
+
+namespace sph::mpi {
+
+#if defined(SPH_HAVE_MPI)
+
+// MPI_Init when a launcher (mpirun) started this process, MPI_Finalize at the end.
+class Session {
+ public:
+  Session(int& argc, char**& argv);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+};
+
+int world_rank();
+int world_size();
+// The largest v over the ranks (every rank calls it).
+int max_over_ranks(int v);
+// Ends every rank of the run with `code` (after an error on one of them).
+[[noreturn]] void abort_all(int code);
+
+// Sends send[r] to rank r and returns what each rank sent to this one (MPI_Alltoallv of bytes).
+template <class T>
+std::vector<std::vector<T>> all_to_all(const std::vector<std::vector<T>>& send) {
+  const int n = world_size();
+  std::vector<int> scount(n), rcount(n), sdispl(n), rdispl(n);
+  for (int r = 0; r < n; ++r) scount[r] = int(send[r].size() * sizeof(T));
+  MPI_Alltoall(scount.data(), 1, MPI_INT, rcount.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  int stotal = 0, rtotal = 0;
+  for (int r = 0; r < n; ++r) {
+    sdispl[r] = stotal, stotal += scount[r];
+    rdispl[r] = rtotal, rtotal += rcount[r];
+  }
+  std::vector<char> sbuf(static_cast<size_t>(stotal)), rbuf(static_cast<size_t>(rtotal));
+  for (int r = 0; r < n; ++r)
+    if (scount[r]) std::memcpy(sbuf.data() + sdispl[r], send[r].data(), size_t(scount[r]));
+  MPI_Alltoallv(sbuf.data(), scount.data(), sdispl.data(), MPI_BYTE, rbuf.data(), rcount.data(), rdispl.data(),
+                MPI_BYTE, MPI_COMM_WORLD);
+  std::vector<std::vector<T>> recv(n);
+  for (int r = 0; r < n; ++r) {
+    recv[r].resize(size_t(rcount[r]) / sizeof(T));
+    if (rcount[r]) std::memcpy(recv[r].data(), rbuf.data() + rdispl[r], size_t(rcount[r]));
+  }
+  return recv;
+}
+
+// Every rank's `mine`, concatenated in rank order, on every rank (all) or on rank 0 (root only;
+// the others get nothing).
+template <class T>
+std::vector<T> gather(const std::vector<T>& mine, bool to_all) {
+  const int n = world_size();
+  int bytes = int(mine.size() * sizeof(T));
+  std::vector<int> counts(n), displ(n);
+  if (to_all) MPI_Allgather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  else MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  int total = 0;
+  for (int r = 0; r < n; ++r) displ[r] = total, total += counts[r];
+  const bool receives = to_all || world_rank() == 0;
+  std::vector<T> out(receives ? size_t(total) / sizeof(T) : 0);
+  if (to_all)
+    MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, out.data(), counts.data(), displ.data(), MPI_BYTE, MPI_COMM_WORLD);
+  else
+    MPI_Gatherv(mine.data(), bytes, MPI_BYTE, out.data(), counts.data(), displ.data(), MPI_BYTE, 0, MPI_COMM_WORLD);
+  return out;
+}
+
+#else
+
+class Session {
+ public:
+  Session(int&, char**&) {}
+};
+inline int world_rank() { return 0; }
+inline int world_size() { return 1; }
+inline int max_over_ranks(int v) { return v; }
+[[noreturn]] inline void abort_all(int code) { std::exit(code); }
+
+#endif
+
+}  // namespace sph::mpi

@@ -1,0 +1,309 @@
+#include "solver/mpi/distributed_backend.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/error.h"
+#include "solver/cpu/cpu_backend.h"
+#include "solver/mpi/communicator.h"
+#include "solver/mpi/particle_record.h"
+#include "solver/mpi/slab_decomposition.h"
+#include "solver/physics/walls.h"
+
+namespace sph::mpi {
+
+namespace {
+
+constexpr uint32_t kNoIndex = ~uint32_t(0);
+// Rebalance when the largest rank holds more than this above the mean.
+constexpr double kImbalance = 1.10;
+
+double now() { return MPI_Wtime(); }
+
+// The record of an excluded particle, for the allgather (ExcludedParticle is trivially copyable).
+static_assert(std::is_trivially_copyable_v<ExcludedParticle>);
+static_assert(std::is_trivially_copyable_v<ParticleRecord>);
+static_assert(std::is_trivially_copyable_v<CpuBackend::HaloState>);
+
+class DistributedBackend final : public Backend {
+ public:
+  explicit DistributedBackend(std::vector<double> fixed_cuts)
+      : rank_(world_rank()), ranks_(world_size()), cuts_(std::move(fixed_cuts)), fixed_(!cuts_.empty()) {
+    if (fixed_ && int(cuts_.size()) != ranks_ - 1)
+      fail("--slab-cuts: expected ", ranks_ - 1, " cuts for ", ranks_, " ranks, got ", cuts_.size());
+    if (fixed_ && !std::is_sorted(cuts_.begin(), cuts_.end()))
+      fail("--slab-cuts: expected increasing coordinates");
+  }
+
+  std::string name() const override { return inner_.name(); }
+
+  void setup(const BackendSetup& s) override {
+    const auto any_set = [](const std::vector<int>& v) {
+      return std::any_of(v.begin(), v.end(), [](int k) { return k >= 0; });
+    };
+    const char* why = any_set(s.floating_of_mk)                    ? "floating bodies"
+                      : any_set(s.motion_of_mk)                    ? "moving boundaries (motions)"
+                      : s.physics.sps                              ? "the SPS turbulence model"
+                      : s.physics.shifting.mode != ShiftMode::None ? "particle shifting (Shifting != 0)"
+                                                                   : nullptr;
+    if (why) fail("several MPI ranks (", ranks_, "): ", why, " are not supported yet; run on one rank (docs/DESIGN.md section 7.8)");
+    setup_ = s;
+    inner_.setup(s);
+  }
+
+  void upload(const ParticleArrays& p) override {
+    const PhysicsParams& ph = setup_.physics;
+    layout_ = layout_of(p);
+    layout_.press = false;  // the backend computes it
+    // Every rank reads the whole case: the slab axis, the halo width and the ids are the same on
+    // each without communication.
+    Vec3d lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    double ghost = 0;
+    max_id_ = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      max_id_ = std::max(max_id_, p.id[i]);
+      if (p.type[i] == uint8_t(ParticleType::Fluid)) {
+        lo = {std::min(lo.x, p.pos[i].x), std::min(lo.y, p.pos[i].y), std::min(lo.z, p.pos[i].z)};
+        hi = {std::max(hi.x, p.pos[i].x), std::max(hi.y, p.pos[i].y), std::max(hi.z, p.pos[i].z)};
+      } else if (layout_.normal) {
+        ghost = std::max(ghost, 2.0 * double(norm(p.normal[i])));  // |x_g - x_b| = 2 |n_b|
+      }
+    }
+    axis_ = slab_axis(lo, hi, ph.dim, ph.periodic_x, ph.periodic_y);
+    if (axis_ < 0)
+      fail("several MPI ranks: the case is periodic along every axis the slabs could cut; run on one rank");
+    margin_ = 0.5 * double(ph.h);
+    halo_width_ = 2.0 * double(ph.h) + ghost + margin_;
+    // A first share by index; the exchange sends each particle to its slab.
+    ParticleArrays mine = empty_arrays(layout_, p.size() / size_t(ranks_) + 1);
+    for (size_t i = size_t(rank_); i < p.size(); i += size_t(ranks_)) append(mine, pack(p, i), layout_);
+    redistribute(mine, true);
+  }
+
+  void download(ParticleArrays& p) override {
+    const double t0 = now();
+    ParticleArrays mine;
+    inner_.download(mine);
+    std::vector<ParticleRecord> recs(mine.size());
+    for (size_t i = 0; i < mine.size(); ++i) recs[i] = pack(mine, i);
+    const std::vector<ParticleRecord> all = gather(recs, false);
+    RecordLayout l = layout_;
+    l.press = true;
+    p = empty_arrays(l, all.size());
+    for (const ParticleRecord& r : all) append(p, r, l);
+    exchange_time_ += now() - t0;
+  }
+
+  size_t size() const override { return global_count_; }
+
+  void build_neighbours() override {
+    // Flagged particles leave before the download (which drops them); they are reported with
+    // the interaction's flagged count, as on one rank.
+    inner_.collect_excluded(pending_);
+    ParticleArrays mine;
+    inner_.download(mine);
+    redistribute(mine, false);
+    inner_.build_neighbours();
+    map_ids();
+  }
+
+  void refresh_neighbours() override {
+    check_drift();
+    refresh_halo();
+    inner_.build_neighbours();
+    map_ids();
+  }
+
+  void boundary_correction(Stage stage, const MotionStep* motions, int motion_count) override {
+    inner_.boundary_correction(stage, motions, motion_count);
+    if (wall_corrects(setup_.physics.bound, stage)) refresh_halo();  // corrected density, BoundMode, t_b
+  }
+
+  InteractionResult interact() override {
+    InteractionResult r = inner_.interact();
+    double mx[3] = {r.reductions.max_ace, r.reductions.max_vel, r.reductions.max_visc}, gmx[3];
+    unsigned long long flagged = r.flagged + pending_.size(), gflagged = 0;
+    MPI_Allreduce(mx, gmx, 3, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(&flagged, &gflagged, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+    r.reductions = {gmx[0], gmx[1], gmx[2]};
+    r.flagged = gflagged;
+    return r;
+  }
+
+  std::vector<ProbeSample> probe(const std::vector<Vec3d>&, double) override {
+    fail("several MPI ranks: probes (--probe) are not supported yet; run on one rank");
+  }
+
+  void symplectic_predictor(double dt, const MotionStep* m, int n) override { inner_.symplectic_predictor(dt, m, n); }
+  void symplectic_corrector(double dt, const MotionStep* m, int n) override { inner_.symplectic_corrector(dt, m, n); }
+  void verlet_update(double dt, bool euler, const MotionStep* m, int n) override {
+    inner_.verlet_update(dt, euler, m, n);
+  }
+
+  uint64_t collect_excluded(std::vector<ExcludedParticle>& out) override {
+    std::vector<ExcludedParticle> mine = std::move(pending_);
+    pending_.clear();
+    inner_.collect_excluded(mine);
+    map_ids();
+    const std::vector<ExcludedParticle> all = gather(mine, true);
+    out.insert(out.end(), all.begin(), all.end());
+    global_count_ -= all.size();
+    return all.size();
+  }
+
+  BackendTimings timings() const override {
+    BackendTimings t = inner_.timings();
+    t.transfer += exchange_time_;
+    return t;
+  }
+
+  HealthSums health_sums() override {
+    const HealthSums h = inner_.health_sums();
+    HealthSums g;
+    MPI_Allreduce(&h.nonfinite, &g.nonfinite, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Allreduce(&h.kinetic, &g.kinetic, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return g;
+  }
+
+  bool boundmode_counts(uint64_t (&counts)[kBoundModeCount]) const override {
+    uint64_t mine[kBoundModeCount];
+    if (!inner_.boundmode_counts(mine)) return false;
+    MPI_Allreduce(mine, counts, kBoundModeCount, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+    return true;
+  }
+
+ private:
+  // Rebalancing (when due), migration of the owned particles `mine` to their slabs, the halo,
+  // and the upload of owned + halo to this rank's backend.
+  void redistribute(const ParticleArrays& mine, bool first) {
+    const double t0 = now();
+    const int axis = axis_;
+    uint64_t count = mine.size() + pending_.size(), total = 0, largest = 0;
+    MPI_Allreduce(&count, &total, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Allreduce(&count, &largest, 1, MPI_UINT64_T, MPI_MAX, MPI_COMM_WORLD);
+    global_count_ = total;
+    if (!fixed_ && (first || double(largest) > kImbalance * double(total) / double(ranks_))) rebalance(mine);
+
+    // Migration: each particle to the rank of its slab.
+    std::vector<std::vector<ParticleRecord>> send(static_cast<size_t>(ranks_));
+    for (size_t i = 0; i < mine.size(); ++i) send[size_t(slab_of(cuts_, axis_value(mine.pos[i], axis)))].push_back(pack(mine, i));
+    std::vector<std::vector<ParticleRecord>> got = all_to_all(send);
+    std::vector<ParticleRecord> owned;
+    for (auto& g : got) owned.insert(owned.end(), g.begin(), g.end());
+
+    // Halo: each owned particle within halo_width_ of another rank's slab, to that rank.
+    for (auto& s : send) s.clear();
+    send_ids_.assign(size_t(ranks_), {});
+    for (const ParticleRecord& r : owned) {
+      const double x = axis_value(r.pos, axis);
+      const int lo = slab_of(cuts_, x - halo_width_), hi = slab_of(cuts_, x + halo_width_);
+      for (int q = lo; q <= hi; ++q)
+        if (q != rank_) {
+          send[size_t(q)].push_back(r);
+          send_ids_[size_t(q)].push_back(r.id);
+        }
+    }
+    got = all_to_all(send);
+    recv_ids_.assign(size_t(ranks_), {});
+    ParticleArrays local = empty_arrays(layout_, owned.size());
+    for (const ParticleRecord& r : owned) append(local, r, layout_);
+    for (int q = 0; q < ranks_; ++q)
+      for (const ParticleRecord& r : got[size_t(q)]) {
+        append(local, r, layout_);
+        recv_ids_[size_t(q)].push_back(r.id);
+      }
+    inner_.upload_with_halo(local, owned.size());
+    map_ids();
+    exchange_time_ += now() - t0;
+  }
+
+  // New cuts at the particle-count quantiles of every rank's particles now.
+  void rebalance(const ParticleArrays& mine) {
+    double lohi[2] = {1e300, 1e300};  // min x, -max x
+    for (const Vec3d& x : mine.pos) {
+      const double v = axis_value(x, axis_);
+      lohi[0] = std::min(lohi[0], v);
+      lohi[1] = std::min(lohi[1], -v);
+    }
+    double g[2];
+    MPI_Allreduce(lohi, g, 2, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+    if (!(g[0] <= -g[1])) return;  // no particles anywhere
+    const double bin = 0.25 * double(setup_.physics.dp);
+    SlabHistogram h(g[0], -g[1], bin);
+    for (const Vec3d& x : mine.pos) h.add(axis_value(x, axis_));
+    std::vector<uint64_t> sum(h.counts.size());
+    MPI_Allreduce(h.counts.data(), sum.data(), int(sum.size()), MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+    h.counts = std::move(sum);
+    cuts_ = slab_cuts(h, ranks_);
+  }
+
+  // index_of_id_[id]: where particle `id` lies in the backend's arrays now.
+  void map_ids() {
+    index_of_id_.assign(size_t(max_id_) + 1, kNoIndex);
+    const std::vector<uint32_t>& ids = inner_.ids();
+    for (size_t i = 0; i < ids.size(); ++i) index_of_id_[ids[i]] = uint32_t(i);
+  }
+
+  // The halo copies take their owners' state now (same lists as the step's halo exchange).
+  void refresh_halo() {
+    const double t0 = now();
+    std::vector<std::vector<CpuBackend::HaloState>> send(static_cast<size_t>(ranks_));
+    for (int q = 0; q < ranks_; ++q)
+      for (uint32_t id : send_ids_[size_t(q)]) {
+        const uint32_t i = index_of_id_[id];
+        CpuBackend::HaloState s;
+        if (i != kNoIndex) s = inner_.halo_state(i);
+        else s.excl = kExclOut;  // collected since the exchange: gone for the neighbours too
+        send[size_t(q)].push_back(s);
+      }
+    const std::vector<std::vector<CpuBackend::HaloState>> got = all_to_all(send);
+    for (int q = 0; q < ranks_; ++q)
+      for (size_t k = 0; k < got[size_t(q)].size(); ++k) {
+        const uint32_t i = index_of_id_[recv_ids_[size_t(q)][k]];
+        if (i != kNoIndex) inner_.set_halo_state(i, got[size_t(q)][k]);
+      }
+    exchange_time_ += now() - t0;
+  }
+
+  // The halo lists hold for the whole step: no owned particle may have moved along the slab
+  // axis (never periodic) more than half the halo's margin since the step's start (the CFL
+  // condition keeps it near 0.01 h).
+  void check_drift() {
+    const std::vector<Vec3d>& x = inner_.positions();
+    const std::vector<Vec3d>& x0 = inner_.positions_pre();
+    double d = 0;
+    for (size_t i = 0; i < x.size(); ++i)
+      if (!inner_.is_halo(i)) d = std::max(d, std::fabs(axis_value(x[i], axis_) - axis_value(x0[i], axis_)));
+    double g = 0;
+    MPI_Allreduce(&d, &g, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    if (g > 0.5 * margin_)
+      fail("several MPI ranks: a particle moved ", g, " m in half a time step, more than the halo's margin "
+           "allows (", 0.5 * margin_, " m = h/4); the time step is too large for this case (CFL)");
+  }
+
+  const int rank_, ranks_;
+  CpuBackend inner_;
+  BackendSetup setup_;
+  RecordLayout layout_;
+  std::vector<double> cuts_;
+  const bool fixed_;
+  int axis_ = 0;
+  double halo_width_ = 0, margin_ = 0;
+  uint32_t max_id_ = 0;
+  uint64_t global_count_ = 0;
+  std::vector<ExcludedParticle> pending_;
+  std::vector<std::vector<uint32_t>> send_ids_, recv_ids_;
+  std::vector<uint32_t> index_of_id_;
+  double exchange_time_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_distributed_backend(std::vector<double> fixed_cuts) {
+  return std::make_unique<DistributedBackend>(std::move(fixed_cuts));
+}
+
+}  // namespace sph::mpi

@@ -1,0 +1,19 @@
+# Several MPI ranks (docs/DESIGN.md section 7.8). The slab decomposition needs no MPI; the runs
+# (label mpi) start `mpirun --oversubscribe -np N solve` and are registered only with MPI.
+sph_add_test(test_slab_decomposition SOURCES test_slab_decomposition.cpp LIBS sph_solver LABELS "solver;unit")
+
+if(SPH_HAVE_MPI)
+  add_executable(test_mpi_runs test_mpi_runs.cpp)
+  target_link_libraries(test_mpi_runs PRIVATE sph_bench GTest::gtest_main)
+  target_compile_definitions(test_mpi_runs PRIVATE SPH_SOLVE_EXE="$<TARGET_FILE:solve>"
+                             SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}" SPH_MPI_WORK="${CMAKE_CURRENT_BINARY_DIR}/work")
+  add_dependencies(test_mpi_runs solve)
+  gtest_discover_tests(test_mpi_runs DISCOVERY_TIMEOUT 60 TEST_LIST test_mpi_runs_TESTS)
+  # Open MPI refuses root without these (CI and this machine run as root); one OpenMP thread per
+  # rank on the 2-core CI machine. Set after discovery, as sph_add_test sets labels (a list).
+  set(file "${CMAKE_CURRENT_BINARY_DIR}/test_mpi_runs_props.cmake")
+  file(WRITE "${file}" "if(test_mpi_runs_TESTS)\n  set_tests_properties(\${test_mpi_runs_TESTS} PROPERTIES LABELS \"mpi\" "
+                       "ENVIRONMENT \"OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1\" "
+                       "TIMEOUT 60)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${file}")
+endif()

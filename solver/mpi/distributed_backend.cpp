@@ -169,8 +169,10 @@ class DistributedBackend final : public Backend {
   }
 
   bool boundmode_counts(uint64_t (&counts)[kBoundModeCount]) const override {
-    uint64_t mine[kBoundModeCount];
-    if (!inner_.boundmode_counts(mine)) return false;
+    // From the wall model, the same on every rank (a rank may hold no particle at all).
+    if (!wall_has_boundmode(setup_.physics.bound)) return false;
+    uint64_t mine[kBoundModeCount] = {};
+    inner_.boundmode_counts(mine);
     MPI_Allreduce(mine, counts, kBoundModeCount, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
     return true;
   }

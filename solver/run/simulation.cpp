@@ -548,6 +548,8 @@ RunSummary Run::summary(uint64_t step0) const {
   s.excluded = excluded_total_;
   s.last_part = part_;
   s.backend = backend_->name();
+  uint64_t last[kBoundModeCount];
+  const bool have_boundmode = bm_steps_ && backend_->boundmode_counts(last);  // on every rank (MPI: a sum)
   if (!opt_.quiet) {
     const BackendTimings t = backend_->timings();
     std::printf("solve: %llu steps in %.2f s wall (%.1f steps/s), %.3g particle-steps/s, %llu excluded, last "
@@ -566,8 +568,7 @@ RunSummary Run::summary(uint64_t step0) const {
                   (unsigned long long)nl.rebuilds, (unsigned long long)nl.steps,
                   double(nl.steps) / double(nl.rebuilds), nl.mean_entries, nl.max_entries, double(nl.bytes) / 1e6,
                   nl.particles ? double(nl.bytes) / double(nl.particles) : 0.0);
-    uint64_t last[kBoundModeCount];
-    if (bm_steps_ && backend_->boundmode_counts(last)) print_boundmode_summary(last, bm_sum_, bm_steps_);
+    if (have_boundmode) print_boundmode_summary(last, bm_sum_, bm_steps_);
   }
   if (dt_at_min_)
     std::fprintf(stderr, "solve: warning: %llu steps had dt raised to DtMin = %g s (forces or speeds beyond the CFL "

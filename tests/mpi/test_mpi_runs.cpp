@@ -10,7 +10,7 @@
 // measured, not guessed: the same case on one rank with its particle file reversed (the same
 // particles, another order inside every cell, no MPI) differs from the plain one-rank run by
 // d_order. A rank count passes when max |x_N - x_1| over the particles matched by id is at most
-// kOrderFactor d_order + kFloor: reordered sums spread like a random walk over the particles, so
+// kOrderFactor d_order + kFloor (and so for |v| and rho): reordered sums spread like a random walk over the particles, so
 // another reordering lands within a small multiple of the first (measured ratios 0.3-3, see
 // solver/README.md); a missed neighbour or a stale halo is an O(dp) error per step, orders of
 // magnitude above. kFloor (1e-9 dp) only covers a case where both differences vanish.
@@ -132,19 +132,19 @@ bench::TankCaseSpec tank2d(double fluid_length) {
 }
 
 // One rank, the reversed file on one rank, then each rank count: the differences, the bound,
-// the ids. Returns the 1-rank final state.
-void expect_ranks_match(const std::string& name, const bench::TankCaseSpec& s, bool mdbc,
+// the ids. Returns the initial and the 1-rank final states.
+std::pair<ParticleFile, ParticleFile> expect_ranks_match(const std::string& name, const bench::TankCaseSpec& s, bool mdbc,
                         const std::vector<int>& rank_counts, const std::string& extra_for = "",
                         const std::vector<std::string>& extras = {}) {
   const std::string dir = work(name);
   const std::string plain = make_case(dir, s, mdbc, false), reversed = make_case(dir, s, mdbc, true);
-  ASSERT_EQ(solve(plain, dir + "/np1", 1), 0) << dir << "/np1.log";
-  ASSERT_EQ(solve(reversed, dir + "/rev", 1), 0) << dir << "/rev.log";
+  EXPECT_EQ(solve(plain, dir + "/np1", 1), 0) << dir << "/np1.log";
+  EXPECT_EQ(solve(reversed, dir + "/rev", 1), 0) << dir << "/rev.log";
   const ParticleFile one = last_part(dir + "/np1"), rev = last_part(dir + "/rev");
   const ParticleFile initial = read_particle_file(plain + ".bin");
-  ASSERT_EQ(one.info.step, uint64_t(kSteps));
+  EXPECT_EQ(one.info.step, uint64_t(kSteps));
   const Difference order = compare(rev.particles, one.particles);
-  ASSERT_TRUE(order.same_ids);
+  EXPECT_TRUE(order.same_ids);
   const double bound = kOrderFactor * order.dx + kFloorDp * s.dp;
   std::printf("%s: reordered file on 1 rank: max |dx| = %.3g m (%.3g dp), |dv| = %.3g m/s, |drho| = %.3g kg/m^3, "
               "t - t_1 = %.3g s\n",
@@ -152,7 +152,7 @@ void expect_ranks_match(const std::string& name, const bench::TankCaseSpec& s, b
   for (size_t k = 0; k < rank_counts.size(); ++k) {
     const int n = rank_counts[k];
     const std::string out = dir + "/np" + std::to_string(n) + (extras.empty() ? "" : "_" + std::to_string(k));
-    ASSERT_EQ(solve(plain, out, n, extras.empty() ? extra_for : extras[k]), 0) << out << ".log";
+    EXPECT_EQ(solve(plain, out, n, extras.empty() ? extra_for : extras[k]), 0) << out << ".log";
     const ParticleFile many = last_part(out);
     EXPECT_EQ(many.info.step, uint64_t(kSteps));
     // dt is chosen from the reductions of every rank (Allreduce): it follows the same rounding.
@@ -166,14 +166,85 @@ void expect_ranks_match(const std::string& name, const bench::TankCaseSpec& s, b
                 name.c_str(), n, d.dx, d.dx / s.dp, order.dx > 0 ? d.dx / order.dx : 0.0, d.dv, d.drho,
                 many.info.time - one.info.time);
     EXPECT_LE(d.dx, bound) << n << " ranks";
+    // The same rule for velocities and densities (boundary densities included: where a wall's
+    // ghost-node sums miss fluid, they show it first).
+    EXPECT_LE(d.dv, kOrderFactor * order.dv + kFloorDp * s.dp) << n << " ranks";
+    EXPECT_LE(d.drho, kOrderFactor * order.drho + 1e-9 * 1000) << n << " ranks";
   }
+  return {initial, one};
 }
 
 TEST(MpiRanks, StillWater2dDbc) { expect_ranks_match("still_water_2d_dbc", tank2d(1.0), false, {2, 4}); }
 
-TEST(MpiRanks, DamBreak2dDbc) { expect_ranks_match("dam_break_2d_dbc", tank2d(0.4), false, {2, 4}); }
+// The third run fixes the rank boundary at x = 0.395 m, dp/4 beyond the column's front: the surge
+// carries particles across it (counted below), so they migrate, and every id must still arrive.
+TEST(MpiRanks, DamBreak2dDbc) {
+  const double cut = 0.395;
+  const auto [initial, one] = expect_ranks_match("dam_break_2d_dbc", tank2d(0.4), false, {2, 4, 2}, "",
+                                                 {"", "", "--slab-cuts 0.395"});
+  std::map<uint32_t, double> x0;
+  for (size_t i = 0; i < initial.particles.size(); ++i) x0[initial.particles.id[i]] = initial.particles.pos[i].x;
+  size_t crossed = 0;
+  for (size_t i = 0; i < one.particles.size(); ++i)
+    crossed += (x0[one.particles.id[i]] < cut) != (one.particles.pos[i].x < cut);
+  std::printf("dam_break_2d_dbc: %zu particles crossed x = %g m (migrated in the third run)\n", crossed, cut);
+  EXPECT_GT(crossed, 0u);  // 5 at this resolution
+}
 
 TEST(MpiRanks, DamBreak2dNewMdbc) { expect_ranks_match("dam_break_2d_mdbc", tank2d(0.4), true, {2, 4}); }
+
+// Rank boundaries right at the walls' interfaces (x = 0 and x = 1 m) of the dam break, its column
+// against the x = 0 wall: the wall particles with their normals on one side, their ghost nodes
+// (x_b + 2 n_b, across the interface) and the fluid the ghost sums need on the other, so that
+// fluid reaches the wall's rank only through the halo's ghost-node width (without it, 2h + h/2
+// only, the 2-rank run's densities differ from the 1-rank ones by 24 times the reordering's
+// difference, its positions not yet after 200 steps). Still water would not show it: its density is linear in z, which the first-order
+// ghost-node fit reproduces from any subset of its neighbours.
+TEST(MpiRanks, RankBoundaryAtMdbcWall) {
+  expect_ranks_match("wall_cut_2d_mdbc", tank2d(0.4), true, {2, 4}, "", {"--slab-cuts 0", "--slab-cuts 0,0.2,1"});
+}
+
+TEST(MpiRanks, DamBreak3dNewMdbc) {
+  bench::TankCaseSpec s;
+  s.dim = 3;
+  s.dp = 0.025;
+  s.length = 0.6;
+  s.width = 0.15;
+  s.height = 0.35;
+  s.fluid_length = 0.2;
+  s.fluid_width = 0.15;
+  s.fluid_height = 0.3;
+  s.layers = 2;
+  expect_ranks_match("dam_break_3d_mdbc", s, true, {2, 4});
+}
+
+// A snapshot of one rank continued on two (every rank reads it and keeps its slab) equals the
+// uninterrupted one-rank run within the same bound.
+TEST(MpiRanks, RestartOnAnotherRankCount) {
+  const std::string dir = work("restart_2d");
+  const bench::TankCaseSpec s = tank2d(0.4);
+  const std::string plain = make_case(dir, s, false, false), reversed = make_case(dir, s, false, true);
+  ASSERT_EQ(solve(plain, dir + "/np1", 1), 0);
+  ASSERT_EQ(solve(reversed, dir + "/rev", 1), 0);
+  const std::string half = std::string(SPH_SOLVE_EXE) + " " + plain + " " + dir + "/half --device cpu --threads 1 "
+                           "--quiet --steps " + std::to_string(kSteps / 2) + " > " + dir + "/half.log 2>&1";
+  ASSERT_EQ(std::system(half.c_str()), 0);
+  const ParticleFile mid = last_part(dir + "/half");
+  ASSERT_EQ(mid.info.step, uint64_t(kSteps / 2));
+  char snap[64];
+  std::snprintf(snap, sizeof snap, "/half/Part_%04d", mid.info.part);
+  const std::string cont = std::string(SPH_MPIEXEC) + " --oversubscribe -np 2 " + SPH_SOLVE_EXE + " --restart " +
+                           dir + snap + " " + dir + "/cont --device cpu --threads 1 --quiet --steps " +
+                           std::to_string(kSteps / 2) + " > " + dir + "/cont.log 2>&1";
+  ASSERT_EQ(std::system(cont.c_str()), 0) << dir << "/cont.log";
+  const ParticleFile one = last_part(dir + "/np1"), rev = last_part(dir + "/rev"), two = last_part(dir + "/cont");
+  EXPECT_EQ(two.info.step, uint64_t(kSteps));
+  const Difference order = compare(rev.particles, one.particles), d = compare(two.particles, one.particles);
+  EXPECT_TRUE(d.same_ids);
+  std::printf("restart on 2 ranks at step %d: max |dx| = %.3g m (%.2f of the reordering's %.3g m)\n", kSteps / 2,
+              d.dx, d.dx / order.dx, order.dx);
+  EXPECT_LE(d.dx, kOrderFactor * order.dx + kFloorDp * s.dp);
+}
 
 }  // namespace
 }  // namespace sph

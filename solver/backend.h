@@ -28,13 +28,9 @@
 // Everything stays on the device between upload() and download(): the host only sends the
 // few MotionStep structs of the stage and reads back InteractionResult.
 //
-// Domain decomposition (MPI, later): each rank's backend would hold a slab of cells along x
-// plus a halo 2h wide. Two hooks would be added between build_neighbours() and interact():
-// exchange_halo() (send the boundary cells' particles, index-offset for periodic images as
-// now) and migrate() in build_neighbours (particles that left the slab), and the time loop
-// would MPI_Allreduce the InteractionResult (max of each field, sum of flagged) before
-// choosing dt. Nothing else in this interface needs to change: particles keep global ids,
-// and download()/collect_excluded() gather per rank.
+// Several MPI ranks (solver/mpi/distributed_backend.h, docs/DESIGN.md section 7.8): a Backend
+// that wraps each rank's CPU backend does the migration, the halo and the reductions inside these
+// same calls; this interface is unchanged.
 #include <cstdint>
 #include <functional>
 #include <memory>

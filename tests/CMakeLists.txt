@@ -1,5 +1,5 @@
 # Each part of the tree keeps its tests in its own folder. Labels: `unit`, `case` (short
-# simulations against a reference), `solver`, `mdbc`, `gpu` (CPU and CUDA backends; they skip,
+# simulations against a reference), `solver`, `mdbc`, `mpi` (mpirun runs), `gpu` (CPU and CUDA backends; they skip,
 # GTEST_SKIP, where no GPU exists). `ctest -L case`, `ctest -LE gpu` pick by label.
 function(sph_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})

@@ -56,8 +56,11 @@ class DistributedBackend final : public Backend {
 
   void upload(const ParticleArrays& p) override {
     const PhysicsParams& ph = setup_.physics;
+    // What the backend's download carries between steps, as one rank's snapshot holds it.
     layout_ = layout_of(p);
     layout_.press = false;  // the backend computes it
+    layout_.boundmode = wall_has_boundmode(ph.bound);
+    layout_.verlet = setup_.algorithm == StepAlgorithm::Verlet;  // v^{n-1}, rho^{n-1}
     // Every rank reads the whole case: the slab axis, the halo width and the ids are the same on
     // each without communication.
     Vec3d lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};

@@ -23,8 +23,10 @@ ParticleRecord pack(const ParticleArrays& p, size_t i) {
   if (i < p.normal.size()) r.normal = p.normal[i];
   if (i < p.press.size()) r.press = p.press[i];
   if (i < p.boundmode.size()) r.boundmode = p.boundmode[i];
-  if (i < p.vel_prev.size()) r.vel_prev = p.vel_prev[i];
-  if (i < p.rho_prev.size()) r.rho_prev = p.rho_prev[i];
+  // Without Verlet's previous state (a fresh case), it starts equal to the current one, as
+  // Backend::upload has it.
+  r.vel_prev = i < p.vel_prev.size() ? p.vel_prev[i] : r.vel;
+  r.rho_prev = i < p.rho_prev.size() ? p.rho_prev[i] : r.rho;
   return r;
 }
 

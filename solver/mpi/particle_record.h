@@ -23,7 +23,7 @@ struct RecordLayout {
 };
 
 RecordLayout layout_of(const ParticleArrays& p);
-ParticleRecord pack(const ParticleArrays& p, size_t i);  // absent optional fields: zero
+ParticleRecord pack(const ParticleArrays& p, size_t i);  // absent: zero (vel_prev, rho_prev: vel, rho)
 // Appends r to p, filling the optional arrays `l` names.
 void append(ParticleArrays& p, const ParticleRecord& r, const RecordLayout& l);
 // An empty ParticleArrays with reserved room for n of layout l.

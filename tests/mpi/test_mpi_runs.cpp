@@ -90,8 +90,9 @@ int solve(const std::string& case_path, const std::string& out, int ranks, const
 // A box tank: still water (fluid_length = length) or a dam break; new mDBC (SlipMode 2) with
 // the normals to the inner box's interface when mdbc, else DBC. `reversed`: the particle file in
 // reverse order.
-std::string make_case(const std::string& dir, bench::TankCaseSpec s, bool mdbc, bool reversed) {
+std::string make_case(const std::string& dir, bench::TankCaseSpec s, bool mdbc, bool reversed, bool verlet = false) {
   bench::TankCase c = bench::build_tank_case(s);
+  if (verlet) c.cd.parameters.step_algorithm = StepAlgorithm::Verlet;
   ParticleArrays& p = c.particles;
   if (mdbc) {
     const double support = 2 * c.cd.constants.h;
@@ -135,9 +136,9 @@ bench::TankCaseSpec tank2d(double fluid_length) {
 // the ids. Returns the initial and the 1-rank final states.
 std::pair<ParticleFile, ParticleFile> expect_ranks_match(const std::string& name, const bench::TankCaseSpec& s, bool mdbc,
                         const std::vector<int>& rank_counts, const std::string& extra_for = "",
-                        const std::vector<std::string>& extras = {}) {
+                        const std::vector<std::string>& extras = {}, bool verlet = false) {
   const std::string dir = work(name);
-  const std::string plain = make_case(dir, s, mdbc, false), reversed = make_case(dir, s, mdbc, true);
+  const std::string plain = make_case(dir, s, mdbc, false, verlet), reversed = make_case(dir, s, mdbc, true, verlet);
   EXPECT_EQ(solve(plain, dir + "/np1", 1), 0) << dir << "/np1.log";
   EXPECT_EQ(solve(reversed, dir + "/rev", 1), 0) << dir << "/rev.log";
   const ParticleFile one = last_part(dir + "/np1"), rev = last_part(dir + "/rev");
@@ -160,6 +161,13 @@ std::pair<ParticleFile, ParticleFile> expect_ranks_match(const std::string& name
     EXPECT_LE(std::fabs(many.info.time - one.info.time), kOrderFactor * dt_order + 1e-15 * one.info.time);
     const Difference d = compare(many.particles, one.particles);
     EXPECT_TRUE(d.same_ids) << n << " ranks: ids or count not conserved";
+    // One rank's format: the same optional fields (normals, BoundMode, Verlet's state, pressure).
+    const ParticleArrays &pm = many.particles, &p1 = one.particles;
+    EXPECT_EQ(pm.normal.size(), p1.normal.size());
+    EXPECT_EQ(pm.boundmode.size(), p1.boundmode.size());
+    EXPECT_EQ(pm.vel_prev.size(), p1.vel_prev.size());
+    EXPECT_EQ(pm.press.size(), p1.press.size());
+    EXPECT_EQ(many.info.excluded, one.info.excluded);
     EXPECT_EQ(many.particles.size(), initial.particles.size());
     std::printf("%s: %d ranks: max |dx| = %.3g m (%.3g dp; %.2f of the reordering's), |dv| = %.3g m/s, |drho| = "
                 "%.3g kg/m^3, t - t_1 = %.3g s\n",
@@ -218,6 +226,13 @@ TEST(MpiRanks, DamBreak3dNewMdbc) {
   expect_ranks_match("dam_break_3d_mdbc", s, true, {2, 4});
 }
 
+// Periodic along x, so the slabs cut along z (horizontal layers, halos above and below, the
+// periodic wrap inside each rank), with the Verlet scheme (one interaction a step, no refresh).
+TEST(MpiRanks, PeriodicXVerletCutAlongZ) {
+  bench::TankCaseSpec s = tank2d(1.0);
+  s.periodic_x = true;
+  expect_ranks_match("periodic_x_verlet_2d", s, false, {2, 4}, "", {}, true);
+}
 // A snapshot of one rank continued on two (every rank reads it and keeps its slab) equals the
 // uninterrupted one-rank run within the same bound.
 TEST(MpiRanks, RestartOnAnotherRankCount) {

@@ -49,7 +49,8 @@ class DistributedBackend final : public Backend {
                       : s.physics.sps                              ? "the SPS turbulence model"
                       : s.physics.shifting.mode != ShiftMode::None ? "particle shifting (Shifting != 0)"
                                                                    : nullptr;
-    if (why) fail("several MPI ranks (", ranks_, "): ", why, " are not supported yet; run on one rank (docs/DESIGN.md section 7.8)");
+    if (why)
+      fail("several MPI ranks (", ranks_, "): not supported yet: ", why, "; run on one rank (docs/DESIGN.md section 7.8)");
     setup_ = s;
     inner_.setup(s);
   }

@@ -21,6 +21,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
@@ -90,9 +92,11 @@ int solve(const std::string& case_path, const std::string& out, int ranks, const
 // A box tank: still water (fluid_length = length) or a dam break; new mDBC (SlipMode 2) with
 // the normals to the inner box's interface when mdbc, else DBC. `reversed`: the particle file in
 // reverse order.
-std::string make_case(const std::string& dir, bench::TankCaseSpec s, bool mdbc, bool reversed, bool verlet = false) {
+std::string make_case(const std::string& dir, bench::TankCaseSpec s, bool mdbc, bool reversed, bool verlet = false,
+                      int shifting = 0) {
   bench::TankCase c = bench::build_tank_case(s);
   if (verlet) c.cd.parameters.step_algorithm = StepAlgorithm::Verlet;
+  c.cd.parameters.shifting = shifting;
   ParticleArrays& p = c.particles;
   if (mdbc) {
     const double support = 2 * c.cd.constants.h;
@@ -259,6 +263,34 @@ TEST(MpiRanks, RestartOnAnotherRankCount) {
   std::printf("restart on 2 ranks at step %d: max |dx| = %.3g m (%.2f of the reordering's %.3g m)\n", kSteps / 2,
               d.dx, d.dx / order.dx, order.dx);
   EXPECT_LE(d.dx, kOrderFactor * order.dx + kFloorDp * s.dp);
+}
+
+// What is not supported on several ranks yet is refused, exit 1, the reason printed once (by rank
+// 0; solver/main.cpp), before any step.
+TEST(MpiRanks, RefusesWhatIsNotSupported) {
+  const std::string dir = work("refusals");
+  const std::string plain = make_case(dir, tank2d(0.4), false, false);
+  const std::string shifted = make_case(dir + "/shift", tank2d(0.4), false, false, false, 3);
+  const struct {
+    std::string case_path, extra, message;
+  } refused[] = {
+      {plain, "--probe 0.5,0,0.2", "--probe: not supported on several MPI ranks yet"},
+      {plain, "--slab-cuts 0.1,0.2", "--slab-cuts: expected 1 cuts for 2 ranks, got 2"},
+      {shifted, "", "not supported yet: particle shifting (Shifting != 0)"},
+  };
+  int k = 0;
+  for (const auto& r : refused) {
+    const std::string out = dir + "/out" + std::to_string(k++);
+    EXPECT_NE(solve(r.case_path, out, 2, r.extra), 0) << r.extra;
+    std::ifstream log(out + ".log");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    size_t count = 0;
+    for (size_t at = text.find(r.message); at != std::string::npos; at = text.find(r.message, at + 1)) ++count;
+    EXPECT_EQ(count, 1u) << out << ".log:\n" << text;
+    EXPECT_FALSE(fs::exists(out + "/Part_0001.bin"));
+  }
+  // --slab-cuts means nothing on one rank.
+  EXPECT_NE(solve(plain, dir + "/one", 1, "--slab-cuts 0.3"), 0);
 }
 
 }  // namespace

@@ -28,7 +28,7 @@
 #include <string>
 
 #include "common/particle_file.h"
-#include "solver/mpi/slab_decomposition.h"
+#include "solver/mpi/particle_record.h"
 #include "tank_case.h"
 
 namespace sph {
@@ -114,12 +114,9 @@ std::string make_case(const std::string& dir, bench::TankCaseSpec s, bool mdbc, 
     c.cd.parameters.slip_mode = SlipMode::NoSlip;
   }
   if (reversed) {
-    ParticleArrays r;
-    for (size_t k = p.size(); k-- > 0;) {
-      r.id.push_back(p.id[k]), r.pos.push_back(p.pos[k]), r.vel.push_back(p.vel[k]), r.rho.push_back(p.rho[k]);
-      r.type.push_back(p.type[k]), r.mk.push_back(p.mk[k]);
-      if (mdbc) r.normal.push_back(p.normal[k]);
-    }
+    const mpi::RecordLayout layout = mpi::layout_of(p);
+    ParticleArrays r = mpi::empty_arrays(layout, p.size());
+    for (size_t k = p.size(); k-- > 0;) mpi::append(r, mpi::pack(p, k), layout);
     p = std::move(r);
   }
   return bench::write_tank_case(c, dir, reversed ? "reversed" : "case");

@@ -89,14 +89,22 @@ int solve(const std::string& case_path, const std::string& out, int ranks, const
   return std::system(cmd.c_str());
 }
 
-// A box tank: still water (fluid_length = length) or a dam break; new mDBC (SlipMode 2) with
-// the normals to the inner box's interface when mdbc, else DBC. `reversed`: the particle file in
-// reverse order.
-std::string make_case(const std::string& dir, bench::TankCaseSpec s, bool mdbc, bool reversed, bool verlet = false,
-                      int shifting = 0) {
+// What a test case changes in the box tank of bench/tank_case.h.
+struct CaseOptions {
+  bool mdbc = false;     // new mDBC (SlipMode 2), normals to the inner box's interface; else DBC
+  bool verlet = false;   // StepAlgorithm 1
+  int shifting = 0;      // Shifting
+  double rhop_out_min = 0;  // > 0: RhopOutMin (kg/m^3)
+};
+
+// A box tank: still water (fluid_length = length) or a dam break. `reversed`: the particle file
+// in reverse order.
+std::string make_case(const std::string& dir, bench::TankCaseSpec s, const CaseOptions& o, bool reversed) {
+  const bool mdbc = o.mdbc;
   bench::TankCase c = bench::build_tank_case(s);
-  if (verlet) c.cd.parameters.step_algorithm = StepAlgorithm::Verlet;
-  c.cd.parameters.shifting = shifting;
+  if (o.verlet) c.cd.parameters.step_algorithm = StepAlgorithm::Verlet;
+  c.cd.parameters.shifting = o.shifting;
+  if (o.rhop_out_min > 0) c.cd.parameters.rhop_out_min = o.rhop_out_min;
   ParticleArrays& p = c.particles;
   if (mdbc) {
     const double support = 2 * c.cd.constants.h;
@@ -135,11 +143,12 @@ bench::TankCaseSpec tank2d(double fluid_length) {
 
 // One rank, the reversed file on one rank, then each rank count: the differences, the bound,
 // the ids. Returns the initial and the 1-rank final states.
-std::pair<ParticleFile, ParticleFile> expect_ranks_match(const std::string& name, const bench::TankCaseSpec& s, bool mdbc,
+std::pair<ParticleFile, ParticleFile> expect_ranks_match(const std::string& name, const bench::TankCaseSpec& s,
+                                                        const CaseOptions& o,
                         const std::vector<int>& rank_counts, const std::string& extra_for = "",
-                        const std::vector<std::string>& extras = {}, bool verlet = false) {
+                        const std::vector<std::string>& extras = {}) {
   const std::string dir = work(name);
-  const std::string plain = make_case(dir, s, mdbc, false, verlet), reversed = make_case(dir, s, mdbc, true, verlet);
+  const std::string plain = make_case(dir, s, o, false), reversed = make_case(dir, s, o, true);
   EXPECT_EQ(solve(plain, dir + "/np1", 1), 0) << dir << "/np1.log";
   EXPECT_EQ(solve(reversed, dir + "/rev", 1), 0) << dir << "/rev.log";
   const ParticleFile one = last_part(dir + "/np1"), rev = last_part(dir + "/rev");
@@ -183,13 +192,13 @@ std::pair<ParticleFile, ParticleFile> expect_ranks_match(const std::string& name
   return {initial, one};
 }
 
-TEST(MpiRanks, StillWater2dDbc) { expect_ranks_match("still_water_2d_dbc", tank2d(1.0), false, {2, 4}); }
+TEST(MpiRanks, StillWater2dDbc) { expect_ranks_match("still_water_2d_dbc", tank2d(1.0), {}, {2, 4}); }
 
 // The third run fixes the rank boundary at x = 0.395 m, dp/4 beyond the column's front: the surge
 // carries particles across it (counted below), so they migrate, and every id must still arrive.
 TEST(MpiRanks, DamBreak2dDbc) {
   const double cut = 0.395;
-  const auto [initial, one] = expect_ranks_match("dam_break_2d_dbc", tank2d(0.4), false, {2, 4, 2}, "",
+  const auto [initial, one] = expect_ranks_match("dam_break_2d_dbc", tank2d(0.4), {}, {2, 4, 2}, "",
                                                  {"", "", "--slab-cuts 0.395"});
   std::map<uint32_t, double> x0;
   for (size_t i = 0; i < initial.particles.size(); ++i) x0[initial.particles.id[i]] = initial.particles.pos[i].x;
@@ -200,7 +209,7 @@ TEST(MpiRanks, DamBreak2dDbc) {
   EXPECT_GT(crossed, 0u);  // 5 at this resolution
 }
 
-TEST(MpiRanks, DamBreak2dNewMdbc) { expect_ranks_match("dam_break_2d_mdbc", tank2d(0.4), true, {2, 4}); }
+TEST(MpiRanks, DamBreak2dNewMdbc) { expect_ranks_match("dam_break_2d_mdbc", tank2d(0.4), {.mdbc = true}, {2, 4}); }
 
 // Rank boundaries right at the walls' interfaces (x = 0 and x = 1 m) of the dam break, its column
 // against the x = 0 wall: the wall particles with their normals on one side, their ghost nodes
@@ -210,7 +219,7 @@ TEST(MpiRanks, DamBreak2dNewMdbc) { expect_ranks_match("dam_break_2d_mdbc", tank
 // difference, its positions not yet after 200 steps). Still water would not show it: its density is linear in z, which the first-order
 // ghost-node fit reproduces from any subset of its neighbours.
 TEST(MpiRanks, RankBoundaryAtMdbcWall) {
-  expect_ranks_match("wall_cut_2d_mdbc", tank2d(0.4), true, {2, 4}, "", {"--slab-cuts 0", "--slab-cuts 0,0.2,1"});
+  expect_ranks_match("wall_cut_2d_mdbc", tank2d(0.4), {.mdbc = true}, {2, 4}, "", {"--slab-cuts 0", "--slab-cuts 0,0.2,1"});
 }
 
 TEST(MpiRanks, DamBreak3dNewMdbc) {
@@ -224,7 +233,29 @@ TEST(MpiRanks, DamBreak3dNewMdbc) {
   s.fluid_width = 0.15;
   s.fluid_height = 0.3;
   s.layers = 2;
-  expect_ranks_match("dam_break_3d_mdbc", s, true, {2, 4});
+  expect_ranks_match("dam_break_3d_mdbc", s, {.mdbc = true}, {2, 4});
+}
+
+// 999.4 kg/m^3: the 1-rank run's lowest fluid density is 999.3 at step 66 and 998.6 at step 200
+// (surface particles of the collapsing column; the initial lattice holds >= 1000.05).
+constexpr double kExclusionRho = 999.4;
+
+// RhopOutMin just under rho0: the collapsing column's surface particles fall below it during the
+// run and are excluded on the rank that owns them, while halo copies of them sit on others; every
+// rank must count the same exclusions (the snapshot's excluded count, excluded.csv's rows) and
+// keep the same particles as one rank.
+TEST(MpiRanks, ExclusionsCountedOverRanks) {
+  const auto [initial, one] = expect_ranks_match("exclusions_2d", tank2d(0.4), {.rhop_out_min = kExclusionRho}, {2, 4});
+  std::printf("exclusions_2d: %llu of %zu particles excluded on 1 rank\n", (unsigned long long)one.info.excluded,
+              initial.particles.size());
+  EXPECT_GT(one.info.excluded, 0u);
+  EXPECT_EQ(one.info.excluded + one.particles.size(), initial.particles.size());
+  for (const char* run : {"np2", "np4"}) {
+    std::ifstream csv(std::string(SPH_MPI_WORK) + "/exclusions_2d/" + run + "/excluded.csv");
+    size_t rows = 0;
+    for (std::string line; std::getline(csv, line);) rows += !line.empty();
+    EXPECT_EQ(rows, one.info.excluded + 1) << run << "/excluded.csv: the header and one row per exclusion";
+  }
 }
 
 // Periodic along x, so the slabs cut along z (horizontal layers, halos above and below, the
@@ -232,14 +263,14 @@ TEST(MpiRanks, DamBreak3dNewMdbc) {
 TEST(MpiRanks, PeriodicXVerletCutAlongZ) {
   bench::TankCaseSpec s = tank2d(1.0);
   s.periodic_x = true;
-  expect_ranks_match("periodic_x_verlet_2d", s, false, {2, 4}, "", {}, true);
+  expect_ranks_match("periodic_x_verlet_2d", s, {.verlet = true}, {2, 4});
 }
 // A snapshot of one rank continued on two (every rank reads it and keeps its slab) equals the
 // uninterrupted one-rank run within the same bound.
 TEST(MpiRanks, RestartOnAnotherRankCount) {
   const std::string dir = work("restart_2d");
   const bench::TankCaseSpec s = tank2d(0.4);
-  const std::string plain = make_case(dir, s, false, false), reversed = make_case(dir, s, false, true);
+  const std::string plain = make_case(dir, s, {}, false), reversed = make_case(dir, s, {}, true);
   ASSERT_EQ(solve(plain, dir + "/np1", 1), 0);
   ASSERT_EQ(solve(reversed, dir + "/rev", 1), 0);
   const std::string half = std::string(SPH_SOLVE_EXE) + " " + plain + " " + dir + "/half --device cpu --threads 1 "
@@ -266,8 +297,8 @@ TEST(MpiRanks, RestartOnAnotherRankCount) {
 // 0; solver/main.cpp), before any step.
 TEST(MpiRanks, RefusesWhatIsNotSupported) {
   const std::string dir = work("refusals");
-  const std::string plain = make_case(dir, tank2d(0.4), false, false);
-  const std::string shifted = make_case(dir + "/shift", tank2d(0.4), false, false, false, 3);
+  const std::string plain = make_case(dir, tank2d(0.4), {}, false);
+  const std::string shifted = make_case(dir + "/shift", tank2d(0.4), {.shifting = 3}, false);
   const struct {
     std::string case_path, extra, message;
   } refused[] = {

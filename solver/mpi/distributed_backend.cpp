@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+#include <type_traits>
 
 #include "common/error.h"
 #include "solver/cpu/cpu_backend.h"
@@ -23,7 +23,7 @@ constexpr double kImbalance = 1.10;
 
 double now() { return MPI_Wtime(); }
 
-// The record of an excluded particle, for the allgather (ExcludedParticle is trivially copyable).
+// What the exchanges send as bytes.
 static_assert(std::is_trivially_copyable_v<ExcludedParticle>);
 static_assert(std::is_trivially_copyable_v<ParticleRecord>);
 static_assert(std::is_trivially_copyable_v<CpuBackend::HaloState>);
@@ -72,7 +72,7 @@ class DistributedBackend final : public Backend {
       if (p.type[i] == uint8_t(ParticleType::Fluid)) {
         lo = {std::min(lo.x, p.pos[i].x), std::min(lo.y, p.pos[i].y), std::min(lo.z, p.pos[i].z)};
         hi = {std::max(hi.x, p.pos[i].x), std::max(hi.y, p.pos[i].y), std::max(hi.z, p.pos[i].z)};
-      } else if (layout_.normal) {
+      } else if (layout_.normal && wall_has_boundmode(ph.bound)) {  // an mDBC model samples ghost nodes
         ghost = std::max(ghost, 2.0 * double(norm(p.normal[i])));  // |x_g - x_b| = 2 |n_b|
       }
     }

@@ -178,7 +178,7 @@ std::pair<ParticleFile, ParticleFile> expect_ranks_match(const std::string& name
     EXPECT_EQ(pm.vel_prev.size(), p1.vel_prev.size());
     EXPECT_EQ(pm.press.size(), p1.press.size());
     EXPECT_EQ(many.info.excluded, one.info.excluded);
-    EXPECT_EQ(many.particles.size(), initial.particles.size());
+    EXPECT_EQ(many.particles.size() + many.info.excluded, initial.particles.size());
     std::printf("%s: %d ranks: max |dx| = %.3g m (%.3g dp; %.2f of the reordering's), |dv| = %.3g m/s, |drho| = "
                 "%.3g kg/m^3, t - t_1 = %.3g s\n",
                 name.c_str(), n, d.dx, d.dx / s.dp, order.dx > 0 ? d.dx / order.dx : 0.0, d.dv, d.drho,

@@ -192,11 +192,31 @@ std::pair<ParticleFile, ParticleFile> expect_ranks_match(const std::string& name
   return {initial, one};
 }
 
-TEST(MpiRanks, StillWater2dDbc) { expect_ranks_match("still_water_2d_dbc", tank2d(1.0), {}, {2, 4}); }
+// Whether mpirun can start two processes on this machine at all (a container may forbid what Open MPI
+// needs): where it cannot, the tests skip with its message instead of failing on the launcher.
+const std::string& mpi_launch_failure() {
+  static const std::string failure = [] {
+    const std::string log = work("launch_probe") + "/probe.log";
+    const std::string cmd = std::string(SPH_MPIEXEC) + " --oversubscribe -np 2 true > " + log + " 2>&1";
+    if (std::system(cmd.c_str()) == 0) return std::string();
+    std::ifstream in(log);
+    return "mpirun cannot start 2 processes here: " + std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  return failure;
+}
+
+class MpiRanks : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!mpi_launch_failure().empty()) GTEST_SKIP() << mpi_launch_failure();
+  }
+};
+
+TEST_F(MpiRanks, StillWater2dDbc) { expect_ranks_match("still_water_2d_dbc", tank2d(1.0), {}, {2, 4}); }
 
 // The third run fixes the rank boundary at x = 0.395 m, dp/4 beyond the column's front: the surge
 // carries particles across it (counted below), so they migrate, and every id must still arrive.
-TEST(MpiRanks, DamBreak2dDbc) {
+TEST_F(MpiRanks, DamBreak2dDbc) {
   const double cut = 0.395;
   const auto [initial, one] = expect_ranks_match("dam_break_2d_dbc", tank2d(0.4), {}, {2, 4, 2}, "",
                                                  {"", "", "--slab-cuts 0.395"});
@@ -209,7 +229,7 @@ TEST(MpiRanks, DamBreak2dDbc) {
   EXPECT_GT(crossed, 0u);  // 5 at this resolution
 }
 
-TEST(MpiRanks, DamBreak2dNewMdbc) { expect_ranks_match("dam_break_2d_mdbc", tank2d(0.4), {.mdbc = true}, {2, 4}); }
+TEST_F(MpiRanks, DamBreak2dNewMdbc) { expect_ranks_match("dam_break_2d_mdbc", tank2d(0.4), {.mdbc = true}, {2, 4}); }
 
 // Rank boundaries right at the walls' interfaces (x = 0 and x = 1 m) of the dam break, its column
 // against the x = 0 wall: the wall particles with their normals on one side, their ghost nodes
@@ -218,11 +238,11 @@ TEST(MpiRanks, DamBreak2dNewMdbc) { expect_ranks_match("dam_break_2d_mdbc", tank
 // only, the 2-rank run's densities differ from the 1-rank ones by 24 times the reordering's
 // difference, its positions not yet after 200 steps). Still water would not show it: its density is linear in z, which the first-order
 // ghost-node fit reproduces from any subset of its neighbours.
-TEST(MpiRanks, RankBoundaryAtMdbcWall) {
+TEST_F(MpiRanks, RankBoundaryAtMdbcWall) {
   expect_ranks_match("wall_cut_2d_mdbc", tank2d(0.4), {.mdbc = true}, {2, 4}, "", {"--slab-cuts 0", "--slab-cuts 0,0.2,1"});
 }
 
-TEST(MpiRanks, DamBreak3dNewMdbc) {
+TEST_F(MpiRanks, DamBreak3dNewMdbc) {
   bench::TankCaseSpec s;
   s.dim = 3;
   s.dp = 0.025;
@@ -244,7 +264,7 @@ constexpr double kExclusionRho = 999.4;
 // run and are excluded on the rank that owns them, while halo copies of them sit on others; every
 // rank must count the same exclusions (the snapshot's excluded count, excluded.csv's rows) and
 // keep the same particles as one rank.
-TEST(MpiRanks, ExclusionsCountedOverRanks) {
+TEST_F(MpiRanks, ExclusionsCountedOverRanks) {
   const auto [initial, one] = expect_ranks_match("exclusions_2d", tank2d(0.4), {.rhop_out_min = kExclusionRho}, {2, 4});
   std::printf("exclusions_2d: %llu of %zu particles excluded on 1 rank\n", (unsigned long long)one.info.excluded,
               initial.particles.size());
@@ -260,14 +280,14 @@ TEST(MpiRanks, ExclusionsCountedOverRanks) {
 
 // Periodic along x, so the slabs cut along z (horizontal layers, halos above and below, the
 // periodic wrap inside each rank), with the Verlet scheme (one interaction a step, no refresh).
-TEST(MpiRanks, PeriodicXVerletCutAlongZ) {
+TEST_F(MpiRanks, PeriodicXVerletCutAlongZ) {
   bench::TankCaseSpec s = tank2d(1.0);
   s.periodic_x = true;
   expect_ranks_match("periodic_x_verlet_2d", s, {.verlet = true}, {2, 4});
 }
 // A snapshot of one rank continued on two (every rank reads it and keeps its slab) equals the
 // uninterrupted one-rank run within the same bound.
-TEST(MpiRanks, RestartOnAnotherRankCount) {
+TEST_F(MpiRanks, RestartOnAnotherRankCount) {
   const std::string dir = work("restart_2d");
   const bench::TankCaseSpec s = tank2d(0.4);
   const std::string plain = make_case(dir, s, {}, false), reversed = make_case(dir, s, {}, true);
@@ -295,7 +315,7 @@ TEST(MpiRanks, RestartOnAnotherRankCount) {
 
 // What is not supported on several ranks yet is refused, exit 1, the reason printed once (by rank
 // 0; solver/main.cpp), before any step.
-TEST(MpiRanks, RefusesWhatIsNotSupported) {
+TEST_F(MpiRanks, RefusesWhatIsNotSupported) {
   const std::string dir = work("refusals");
   const std::string plain = make_case(dir, tank2d(0.4), {}, false);
   const std::string shifted = make_case(dir + "/shift", tank2d(0.4), {.shifting = 3}, false);

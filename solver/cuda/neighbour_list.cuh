@@ -12,7 +12,8 @@
 // One entry is a uint32: j in the low kListIndexBits bits, the offsets + 3 in 3 bits each above.
 // Layout: entry k of particle i at list[k * stride + i] (coalesced over a warp's particles).
 // Entries keep the walk's order (stencil rows, then sorted order), so on a rebuild step the
-// interaction sums the pairs r < 2h in the walk's order: the same sums to the bit.
+// interaction sums the pairs r < 2h in the walk's order: the same sums, to float rounding (the
+// kernels' fused multiply-adds may differ; tests/gpu/test_gpu_list_interaction.cpp).
 // Host-callable: tests/gpu/test_neighbour_list.cpp checks the lists against brute force.
 #include <cmath>
 

@@ -12,10 +12,14 @@ if(SPH_HAVE_MPI)
   # Open MPI refuses root without these (CI and this machine run as root); one OpenMP thread per
   # rank on the 2-core CI machine; no cross-memory attach (containers often forbid its ptrace). One
   # at a time (RUN_SERIAL): 4 oversubscribed ranks beside other tests would only slow each other.
+  # Under scripts/sanitize: AddressSanitizer checks these runs too, but not for leaks, since Open MPI's
+  # components keep what MPI_Init allocated past MPI_Finalize (LeakSanitizer reports it from
+  # dlopened modules it cannot name, so no suppression can match); every other test checks leaks.
   # Set after discovery, as sph_add_test sets labels (a list).
   set(file "${CMAKE_CURRENT_BINARY_DIR}/test_mpi_runs_props.cmake")
   file(WRITE "${file}" "if(test_mpi_runs_TESTS)\n  set_tests_properties(\${test_mpi_runs_TESTS} PROPERTIES LABELS \"mpi\" "
                        "ENVIRONMENT \"OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;"
-                       "OMPI_MCA_btl_vader_single_copy_mechanism=none\" RUN_SERIAL TRUE TIMEOUT 300)\nendif()\n")
+                       "OMPI_MCA_btl_vader_single_copy_mechanism=none;ASAN_OPTIONS=detect_leaks=0\" RUN_SERIAL TRUE TIMEOUT 300)\n"
+                       "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${file}")
 endif()

@@ -37,6 +37,9 @@ class HaloBackend : public Backend {
   // three calls below; otherwise (the default) each step's exchange downloads the owned particles
   // and uploads owned + halo anew (upload_with_halo), and the three calls refuse (sph::Error).
   virtual bool exchanges_in_place() const { return false; }
+  // True where refresh_neighbours() keeps every particle's index (no sort: the GPU), so that the
+  // wrapper's id -> index map stays valid across it.
+  virtual bool refresh_keeps_order() const { return false; }
   // index: every owned particle, in the current order; x[k]: the coordinate of index[k] along `axis`.
   virtual void owned_coordinates(int axis, std::vector<uint32_t>& index, std::vector<double>& x);
   // What download() gives, for particles index[k] only, in that order.

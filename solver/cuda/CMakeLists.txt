@@ -3,8 +3,10 @@
 # `solve` and the tests run on a machine with only the driver.
 add_library(sph_solver_cuda STATIC
   cuda_backend.cu
+  cuda_backend_exchange.cu
   cuda_floating.cu
   cuda_halo.cu
+  cuda_exchange.cu
   cuda_health.cu
   cuda_integrate.cu
   cuda_interaction.cu

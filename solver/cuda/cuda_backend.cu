@@ -385,7 +385,7 @@ void CudaBackend::upload_particles(const ParticleArrays& p, size_t owned_count) 
   const size_t n = p.size();
   if (n >= (size_t(1) << kCellIndexBits))  // indices travel with 2 bits of type (neighbour_walk.cuh)
     fail("the GPU backend holds at most 2^", kCellIndexBits, " - 1 particles, the case has ", n);
-  n_ = uint32_t(n);
+  n_ = capacity_ = uint32_t(n);
   corrector_stage_next_ = false;
   list_on_ = list_allowed_;
   list_valid_ = rebuild_due_ = false;
@@ -486,6 +486,41 @@ void CudaBackend::upload_particles(const ParticleArrays& p, size_t owned_count) 
   launch_flag_fluid(integration_args(), stream_);
   cuda_check(cudaStreamSynchronize(stream_), "upload");
   cuda_check(cudaGetLastError(), "upload kernels");
+}
+
+void CudaBackend::reserve_particles(size_t count) {
+  if (count <= capacity_) return;
+  if (count >= (size_t(1) << kCellIndexBits))
+    fail("the GPU backend holds at most 2^", kCellIndexBits, " - 1 particles, the rank needs ", count);
+  // Headroom, so that the arrivals of the next steps fit without another reallocation.
+  const size_t cap = std::min(count + count / 8 + 1024, (size_t(1) << kCellIndexBits) - 1);
+  const auto grow = [&](DeviceBlock& b, size_t elem, bool keep) {
+    if (b.empty()) return;
+    DeviceBlock bigger;
+    bigger.allocate(cap * elem);
+    if (keep && n_)
+      cuda_check(cudaMemcpyAsync(bigger.as<void>(), b.as<void>(), size_t(n_) * elem, cudaMemcpyDeviceToDevice, stream_),
+                 "cudaMemcpyAsync");
+    b.swap(bigger);  // the old block's cudaFree waits for the copy
+  };
+  grow(id_, 4, true);
+  grow(mk_, 2, true);
+  grow(type_, 1, true);
+  grow(excl_, 1, true);
+  grow(pos_, 16, true);
+  grow(velrho_, 16, true);
+  grow(pos_pre_, 16, true);
+  grow(velrho_pre_, 16, true);
+  grow(boundmode_, 1, true);
+  grow(vel_visc_, 16, true);
+  grow(tau_, sizeof(Sym3f), true);
+  grow(halo_, 1, true);
+  grow(acedrho_, 16, false);  // dead between an interaction's readers and the next one (see sort_and_permute)
+  grow(order_, 4, false);
+  if (list_on_) grow(list_count_, 4, false);
+  const size_t sort = std::max(sort_storage_bytes(uint32_t(cap), cell_bits_, stream_), sort_storage_bytes(uint32_t(cap), 1, stream_));
+  if (sort > sort_temp_.bytes()) sort_temp_.allocate(sort);
+  capacity_ = uint32_t(cap);
 }
 
 Backend::PendingDownload CudaBackend::begin_download() {

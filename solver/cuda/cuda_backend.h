@@ -2,7 +2,8 @@
 // The CUDA backend: the particle arrays live on the device, cell-sorted, from upload() to
 // download(); the host sends the stage's motions and reads back one small struct per step
 // (the dt reductions and the flagged count, at the first interaction of the step). Device
-// memory is allocated in setup()/upload() only, never inside the time loop.
+// memory is allocated in setup()/upload() only, never inside the time loop, except where the
+// arrivals of several MPI ranks' in-place exchange need more room (reserve_particles, rare).
 //
 // Unlike the CPU backend, the Symplectic corrector's interact() returns at once with empty
 // reductions and flagged = 0: particles flagged by the predictor stay in the flagged bucket
@@ -79,6 +80,16 @@ class CudaBackend final : public HaloBackend {
   void halo_states(const std::vector<uint32_t>& index, std::vector<HaloState>& out) override;
   void set_halo_states(const std::vector<uint32_t>& index, const std::vector<HaloState>& states) override;
   double max_owned_displacement(int axis) override;
+  // The in-place exchange (cuda_backend_exchange.cu): the particles that stay keep their place on
+  // the device (a stable partition puts the halo copies and the migrants last), the arrivals are
+  // set up behind them, and only the travellers cross the bus. The arrays grow with headroom when
+  // the arrivals need more room than they have.
+  bool exchanges_in_place() const override { return true; }
+  bool refresh_keeps_order() const override { return true; }  // refresh_neighbours() does not sort
+  void owned_coordinates(int axis, std::vector<uint32_t>& index, std::vector<double>& x) override;
+  void copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p) override;
+  void remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
+                         const ParticleArrays& halo) override;
 
   // Tests: the last interaction's dv/dt (xyz) and drho/dt (w) of the n particles, in the
   // backend's current order (valid until the next sort: build_neighbours, collect_excluded).
@@ -111,6 +122,17 @@ class CudaBackend final : public HaloBackend {
     HaloState* dev_states;
   };
   HaloStaging reserve_halo_staging(size_t count);
+  // The in-place exchange's staging: `count` indices, then `count` travellers, in page-locked and
+  // device memory.
+  struct TravelStaging {
+    uint32_t* host_index;
+    TravellingParticle* host_particles;
+    uint32_t* dev_index;
+    TravellingParticle* dev_particles;
+  };
+  TravelStaging reserve_travel_staging(size_t count);
+  // Room for `count` particles in every per-particle array, the first n_ kept (cuda_backend_exchange.cu).
+  void reserve_particles(size_t count);
   DeviceParticles view() const;
   // What every walk over the cell list needs: the physics, the grid, the arrays and the cells.
   InteractionArgs walk_args() const;
@@ -136,6 +158,7 @@ class CudaBackend final : public HaloBackend {
   CellGrid grid_;
   int variant_ = -1;
   uint32_t n_ = 0;
+  uint32_t capacity_ = 0;  // particles the per-particle arrays have room for (n_ at upload)
   int cell_bits_ = 1;
   cudaStream_t stream_ = nullptr;
 
@@ -199,6 +222,11 @@ class CudaBackend final : public HaloBackend {
   cudaEvent_t halo_staged_ = nullptr;       // recorded behind the last copies out of halo_host_
   std::vector<uint32_t> host_ids_;
   DeviceBlock displacement_;
+  PinnedBlock travel_host_;
+  DeviceBlock travel_dev_, boundary_removed_;
+  size_t travel_capacity_ = 0;  // entries travel_host_ and travel_dev_ have room for
+  std::vector<double> host_coords_;
+  std::vector<uint8_t> host_halo_flags_;
   unsigned long long* host_displacement_ = nullptr;  // pinned
 
   std::vector<PendingTiming> pending_;

@@ -175,6 +175,32 @@ void launch_halo_scatter(const CellGrid& grid, const DeviceParticles& d, float m
 void launch_owned_displacement(const CellGrid& grid, const DeviceParticles& d, int axis,
                                unsigned long long* out_bits, cudaStream_t s);
 
+// The in-place exchange (cuda_exchange.cu): one particle as it travels to another rank, with what
+// download() gives of it.
+struct TravellingParticle {
+  Vec3d pos;                    // wrapped into the period on periodic axes, as download() gives it
+  Vec3f vel, vel_prev, normal;  // vel_prev, rho_prev: (v, rho) of velrho_pre; normal: zero where none
+  float rho = 0, rho_prev = 0;
+  uint32_t id = 0;
+  uint16_t mk = 0;
+  uint8_t type = 0, boundmode = 0;
+};
+// out[i] = particle i's coordinate along `axis`, i < d.n.
+void launch_axis_coordinates(const CellGrid& grid, const DeviceParticles& d, int axis, double* out, cudaStream_t s);
+// slot_of[bound_list[t]] = t, t < count (the other entries untouched).
+void launch_bound_slots(const uint32_t* bound_list, uint32_t count, uint32_t* slot_of, cudaStream_t s);
+// out[k] = particle index[k]; slot_of (null where the case has no normals) gives its normal's slot.
+void launch_travel_gather(const CellGrid& grid, const DeviceParticles& d, const uint32_t* slot_of,
+                          const uint32_t* index, uint32_t count, TravellingParticle* out, cudaStream_t s);
+// The stable partition's keys: keys[i] = 1 for a halo copy or a particle remove[k], else 0;
+// *boundary_removed counts the removed particles that are not fluid.
+void launch_exchange_keys(const DeviceParticles& d, const uint32_t* remove, uint32_t count, uint32_t* keys,
+                          uint32_t* boundary_removed, cudaStream_t s);
+// Particle first + k takes in[k] (k < count), set up as upload() sets up a particle: a halo copy
+// from k = owned on.
+void launch_travel_append(const IntegrationArgs& a, uint32_t first, const TravellingParticle* in, uint32_t count,
+                          uint32_t owned, cudaStream_t s);
+
 // --- integration (cuda_integrate.cu) ----------------------------------------------------
 void launch_flag_fluid(const IntegrationArgs& a, cudaStream_t s);
 void launch_symplectic_predictor(const IntegrationArgs& a, double dt, cudaStream_t s);

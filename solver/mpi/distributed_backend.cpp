@@ -66,8 +66,8 @@ class DistributedBackend final : public Backend {
       fail("several MPI ranks (", ranks_, "): not supported yet: ", why, "; run on one rank (docs/DESIGN.md section 7.8)");
     setup_ = s;
     BackendSetup mine = s;
-    // Every step's redistribution uploads anew (the lists' indices would be stale), so the GPU's
-    // neighbour lists would be rebuilt at every step: their cost without their gain.
+    // Every step's exchange reorders the particles (the lists' indices would be stale), so the
+    // GPU's neighbour lists would be rebuilt at every step: their cost without their gain.
     if (gpu_ && s.neighbour_list == NeighbourListMode::On)
       fail("--neighbour-list on: not supported on several MPI ranks (", ranks_, "): every step's exchange reorders "
            "the particles; use auto or off (docs/DESIGN.md section 7.8)");
@@ -157,7 +157,7 @@ class DistributedBackend final : public Backend {
     check_drift();
     refresh_halo();
     inner_->refresh_neighbours();  // the CPU sorts again, the GPU keeps the predictor's cells
-    map_ids();
+    if (!inner_->refresh_keeps_order()) map_ids();
   }
 
   void boundary_correction(Stage stage, const MotionStep* motions, int motion_count) override {

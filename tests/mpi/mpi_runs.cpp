@@ -181,4 +181,83 @@ const std::string& mpi_launch_failure() {
   return failure;
 }
 
+Exchanges exchanges_of(const std::string& out) {
+  std::ifstream log(out + ".log");
+  Exchanges e;
+  for (std::string line; std::getline(log, line);) {
+    const size_t at = line.find("solve: exchanges: ");
+    if (at == std::string::npos) continue;
+    e.found = std::sscanf(line.c_str() + at, "solve: exchanges: %llu incremental, %llu full (%llu rebalancing); %llu "
+                                             "particles migrated",
+                          &e.incremental, &e.full, &e.rebalancing, &e.migrated) == 4;
+  }
+  if (!e.found) ADD_FAILURE() << out << ".log: no line 'solve: exchanges: ...'";
+  return e;
+}
+
+ExchangeRuns in_place_and_full(const std::string& name, const bench::TankCaseSpec& s, const CaseOptions& o, int ranks,
+                               const std::string& extra, const std::string& device, double cut) {
+  const std::string dir = work(name);
+  const std::string plain = make_case(dir, s, o, false), reversed = make_case(dir, s, o, true);
+  EXPECT_EQ(solve(plain, dir + "/np1", 1, "", device), 0);
+  EXPECT_EQ(solve(reversed, dir + "/rev", 1, "", device), 0);
+  const std::string in_place = dir + "/in_place", full = dir + "/full";
+  EXPECT_EQ(solve(plain, in_place, ranks, extra, device, kSteps, false), 0) << in_place << ".log";
+  EXPECT_EQ(solve(plain, full, ranks, extra + " --mpi-full-exchange", device, kSteps, false), 0) << full << ".log";
+  const ParticleFile one = last_part(dir + "/np1"), rev = last_part(dir + "/rev");
+  const ParticleFile a = last_part(in_place), b = last_part(full);
+  const Difference order = compare(rev.particles, one.particles);
+  const Difference d_in_place = compare(a.particles, one.particles), d_full = compare(b.particles, one.particles);
+  const Difference d_paths = compare(a.particles, b.particles);
+  EXPECT_TRUE(d_in_place.same_ids && d_full.same_ids && d_paths.same_ids);
+  std::printf("%s: %d ranks %s: max |dx| in place - 1 rank %.3g m, full - 1 rank %.3g m, in place - full %.3g m "
+              "(%.2f, %.2f, %.2f of the reordering's %.3g m)\n",
+              name.c_str(), ranks, extra.c_str(), d_in_place.dx, d_full.dx, d_paths.dx, d_in_place.dx / order.dx,
+              d_full.dx / order.dx, d_paths.dx / order.dx, order.dx);
+  expect_within_order(d_in_place, order, s.dp, "in place against 1 rank");
+  expect_within_order(d_full, order, s.dp, "full exchange against 1 rank");
+  expect_within_order(d_paths, order, s.dp, "in place against the full exchange");
+  const ParticleFile initial = read_particle_file(plain + ".bin");
+  std::map<uint32_t, double> z0;
+  for (size_t i = 0; i < initial.particles.size(); ++i) z0[initial.particles.id[i]] = initial.particles.pos[i].z;
+  size_t crossed = 0;
+  for (size_t i = 0; i < one.particles.size(); ++i)
+    crossed += (z0[one.particles.id[i]] < cut) != (one.particles.pos[i].z < cut);
+  return {exchanges_of(in_place), exchanges_of(full), crossed, d_paths};
+}
+
+
+void expect_in_place_equals_full_at_cut(const std::string& name, const std::string& device) {
+  const double cut = 0.489;
+  const auto [in_place, full, crossed, paths] =
+      in_place_and_full(name, tank2d(0.4), {}, 2, "--slab-cuts 0.489", device, cut);
+  EXPECT_EQ(paths.dx, 0.0);
+  EXPECT_EQ(paths.dv, 0.0);
+  EXPECT_EQ(paths.drho, 0.0);
+  EXPECT_EQ(in_place.incremental, unsigned(kSteps));
+  EXPECT_EQ(in_place.full, 0u);
+  EXPECT_EQ(full.incremental, 0u);
+  EXPECT_EQ(full.full, unsigned(kSteps));
+  EXPECT_EQ(in_place.rebalancing + full.rebalancing, 0u);
+  std::printf("%s: %zu particles crossed z = %g m on 1 rank; migrated: %llu in place, %llu full\n", name.c_str(),
+              crossed, cut, in_place.migrated, full.migrated);
+  EXPECT_GT(crossed, 0u);
+  EXPECT_GE(in_place.migrated, crossed);
+  EXPECT_GE(full.migrated, crossed);
+}
+
+void expect_full_only_when_rebalancing(const std::string& name, const bench::TankCaseSpec& s, const CaseOptions& o,
+                                       int ranks, const std::string& device) {
+  const auto [in_place, full, crossed, paths] = in_place_and_full(name, s, o, ranks, "", device);
+  EXPECT_GE(in_place.rebalancing, 1u);
+  EXPECT_EQ(in_place.full, in_place.rebalancing);
+  EXPECT_EQ(in_place.incremental + in_place.full, unsigned(kSteps));
+  EXPECT_EQ(full.full, unsigned(kSteps));
+  EXPECT_GE(full.rebalancing, 1u);
+  std::printf("%s: in place %llu incremental, %llu full (%llu rebalancing), %llu migrated; full "
+              "path %llu rebalancing, %llu migrated\n",
+              name.c_str(), in_place.incremental, in_place.full, in_place.rebalancing, in_place.migrated,
+              full.rebalancing, full.migrated);
+}
+
 }  // namespace sph::mpi_test

@@ -85,6 +85,39 @@ std::pair<ParticleFile, ParticleFile> expect_ranks_match(const std::string& name
                                                          const std::vector<std::string>& extras = {},
                                                          const std::string& device = kCpuRun);
 
+// What solve's summary line "solve: exchanges: N incremental, M full (R rebalancing); K particles
+// migrated" of OUT.log says (a run without --quiet).
+struct Exchanges {
+  unsigned long long incremental = 0, full = 0, rebalancing = 0, migrated = 0;
+  bool found = false;
+};
+Exchanges exchanges_of(const std::string& out);
+
+// Case `s` (with `o`) on 1 rank, its reversed file on 1 rank, then on `ranks` ranks with `extra`
+// both in place and with --mpi-full-exchange, all with `device`: both within the bound of one rank
+// and of each other. Returns the exchanges of the in-place run and of the full one, and how many
+// particles of the one-rank run ended on the other side of z = `cut` than they started.
+struct ExchangeRuns {
+  Exchanges in_place, full;
+  size_t crossed = 0;
+  Difference paths;  // in place against full
+};
+ExchangeRuns in_place_and_full(const std::string& name, const bench::TankCaseSpec& s, const CaseOptions& o, int ranks,
+                               const std::string& extra, const std::string& device, double cut = 0);
+
+// Fixed cuts never rebalance (DESIGN 7.8): every step exchanges in place, or every step in full
+// with --mpi-full-exchange. The 2D dam break's slab axis is z (the column, 0.4 m x 0.5 m, is taller
+// than long); the cut at z = 0.489 m, dp/20 below the column's top row, is crossed by that row as
+// the column falls, so each of its particles migrates (at least once: a particle may cross back).
+// Every migrant goes down to rank 0, which both paths append after the particles that stay there
+// (the full path concatenates rank 0's own, then rank 1's): the same order, so the two runs must be
+// bitwise equal, which also shows that the full path's fresh upload (accelerations, density rates
+// and the previous state set anew) leaves no trace the in-place path lacks.
+void expect_in_place_equals_full_at_cut(const std::string& name, const std::string& device);
+// Balanced cuts on `ranks` ranks: the steps that rebalance exchange in full, all the others in place.
+void expect_full_only_when_rebalancing(const std::string& name, const bench::TankCaseSpec& s, const CaseOptions& o,
+                                       int ranks, const std::string& device);
+
 // Empty where mpirun can start two processes on this machine, else why not (a container may forbid
 // what Open MPI needs): the tests then skip with it instead of failing on the launcher.
 const std::string& mpi_launch_failure();

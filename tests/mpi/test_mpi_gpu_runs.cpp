@@ -38,6 +38,29 @@ TEST_F(MpiGpuRanks, DamBreak3dNewMdbc) {
   expect_ranks_match("gpu_dam_break_3d_mdbc", tank3d(), {.mdbc = true}, {2}, "", {}, kGpuRun);
 }
 
+// The GPU's in-place exchange (cuda_backend_exchange.cu: a stable partition drops the halo copies
+// and the migrants, the arrivals are set up behind the particles that stay) against its full one
+// (download, upload anew): bitwise equal where the orders coincide, as on the CPU.
+TEST_F(MpiGpuRanks, InPlaceEqualsFullAtAFixedCut) { expect_in_place_equals_full_at_cut("gpu_exchange_cut_2d", kGpuRun); }
+
+// Balanced cuts on 4 ranks sharing the card: the steps that rebalance take the full path (a fresh
+// upload after in-place steps), the others the in-place one.
+TEST_F(MpiGpuRanks, FullOnlyWhenRebalancing) {
+  expect_full_only_when_rebalancing("gpu_exchange_balanced_2d", tank2d(0.4), {}, 4, kGpuRun);
+}
+
+// The 3D dam break with the new mDBC on 2 balanced ranks: the walls keep their normals through the
+// partitions (bound-list slots renumbered), every step in place (no rebalancing in these 200 steps,
+// 48 migrants on the CPU), within the bound of the full path and of one rank.
+TEST_F(MpiGpuRanks, InPlace3dNewMdbc) {
+  const auto [in_place, full, crossed, paths] = in_place_and_full("gpu_exchange_3d_mdbc", tank3d(), {.mdbc = true}, 2, "", kGpuRun);
+  EXPECT_EQ(in_place.incremental + in_place.full, unsigned(kSteps));
+  EXPECT_EQ(in_place.full, in_place.rebalancing);
+  EXPECT_GT(in_place.migrated, 0u);
+  std::printf("gpu_exchange_3d_mdbc: in place %llu incremental, %llu full, %llu migrated\n", in_place.incremental,
+              in_place.full, in_place.migrated);
+}
+
 // Each rank names its device in the header; the neighbour lists, which every step's exchange would
 // rebuild, are refused when asked for (auto falls back to the cell walk).
 TEST_F(MpiGpuRanks, DeviceLinesAndListRefusal) {

@@ -1,0 +1,183 @@
+// The CUDA backend's side of the in-place exchange of several MPI ranks (solver/halo_backend.h,
+// docs/DESIGN.md section 7.8): the slab-axis coordinates of the owned particles, the travellers
+// gathered by index, and the partition and set-up that drop the halo copies and the migrants and
+// append the arrivals, so that the particles that stay never leave the device. The kernels are in
+// cuda_exchange.cu.
+#include <cstring>
+
+#include "common/eos.h"
+#include "common/error.h"
+#include "solver/cuda/cuda_backend.h"
+
+namespace sph {
+
+CudaBackend::TravelStaging CudaBackend::reserve_travel_staging(size_t count) {
+  // Every use of the staging ends with a synchronisation, so it is free here.
+  if (count > travel_capacity_) {
+    const size_t want = (count + count / 4 + 3) / 4 * 4;  // room to grow; the travellers stay 16-byte aligned
+    const size_t bytes = want * (sizeof(uint32_t) + sizeof(TravellingParticle));
+    travel_host_.allocate(bytes);
+    travel_dev_.allocate(bytes);
+    travel_capacity_ = want;
+  }
+  const size_t at = travel_capacity_ * sizeof(uint32_t);
+  return {travel_host_.as<uint32_t>(), reinterpret_cast<TravellingParticle*>(travel_host_.data() + at),
+          travel_dev_.as<uint32_t>(), reinterpret_cast<TravellingParticle*>(travel_dev_.data() + at)};
+}
+
+void CudaBackend::owned_coordinates(int axis, std::vector<uint32_t>& index, std::vector<double>& x) {
+  index.clear();
+  x.clear();
+  if (n_ == 0) return;
+  // acedrho_'s block (16 bytes a particle) is dead here: the exchange precedes the step's sort.
+  double* coords = acedrho_.as<double>();
+  launch_axis_coordinates(grid_, view(), axis, coords, stream_);
+  host_coords_.resize(n_);
+  cuda_check(cudaMemcpyAsync(host_coords_.data(), coords, size_t(n_) * sizeof(double), cudaMemcpyDeviceToHost, stream_),
+             "cudaMemcpyAsync");
+  host_halo_flags_.assign(n_, 0);
+  if (!halo_.empty())
+    cuda_check(cudaMemcpyAsync(host_halo_flags_.data(), halo_.as<void>(), n_, cudaMemcpyDeviceToHost, stream_),
+               "cudaMemcpyAsync");
+  cuda_check(cudaStreamSynchronize(stream_), "owned_coordinates");
+  index.reserve(n_ - halo_count_);
+  x.reserve(n_ - halo_count_);
+  for (uint32_t i = 0; i < n_; ++i)
+    if (!host_halo_flags_[i]) {
+      index.push_back(i);
+      x.push_back(host_coords_[i]);
+    }
+}
+
+void CudaBackend::copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p) {
+  const size_t count = index.size();
+  const bool verlet = setup_.algorithm == StepAlgorithm::Verlet;
+  p = ParticleArrays{};
+  p.resize(count, has_normals_);
+  p.press.resize(count);
+  if (!boundmode_.empty()) p.boundmode.resize(count);
+  if (verlet) {
+    p.vel_prev.resize(count);
+    p.rho_prev.resize(count);
+  }
+  if (count == 0) return;
+  for (uint32_t i : index)
+    if (i >= n_) fail("copy_particles: index ", i, " of ", n_, " particles");
+  const TravelStaging st = reserve_travel_staging(count);
+  std::memcpy(st.host_index, index.data(), count * sizeof(uint32_t));
+  cuda_check(cudaMemcpyAsync(st.dev_index, st.host_index, count * sizeof(uint32_t), cudaMemcpyHostToDevice, stream_),
+             "cudaMemcpyAsync");
+  // The normals lie by bound-list slot: order_'s block (dead between sorts) maps particle -> slot.
+  uint32_t* slot_of = nullptr;
+  if (has_normals_) {
+    slot_of = order_.as<uint32_t>();
+    cuda_check(cudaMemsetAsync(slot_of, 0xff, size_t(n_) * sizeof(uint32_t), stream_), "cudaMemsetAsync");
+    launch_bound_slots(bound_list_.as<uint32_t>(), bound_count_, slot_of, stream_);
+  }
+  launch_travel_gather(grid_, view(), slot_of, st.dev_index, uint32_t(count), st.dev_particles, stream_);
+  cuda_check(cudaMemcpyAsync(st.host_particles, st.dev_particles, count * sizeof(TravellingParticle),
+                             cudaMemcpyDeviceToHost, stream_),
+             "cudaMemcpyAsync");
+  cuda_check(cudaStreamSynchronize(stream_), "copy_particles");
+  cuda_check(cudaGetLastError(), "travel gather kernel");
+  for (size_t k = 0; k < count; ++k) {
+    const TravellingParticle& t = st.host_particles[k];
+    p.id[k] = t.id;
+    p.pos[k] = t.pos;
+    p.vel[k] = t.vel;
+    p.rho[k] = t.rho;
+    p.type[k] = t.type;
+    p.mk[k] = t.mk;
+    p.press[k] = tait_pressure(setup_.physics.eos, t.rho);
+    if (has_normals_) p.normal[k] = t.normal;
+    if (!boundmode_.empty()) p.boundmode[k] = t.boundmode;
+    if (verlet) {
+      p.vel_prev[k] = t.vel_prev;
+      p.rho_prev[k] = t.rho_prev;
+    }
+  }
+}
+
+namespace {
+
+// What upload() gives particle k of `p`, as a traveller.
+TravellingParticle traveller(const ParticleArrays& p, size_t k) {
+  TravellingParticle t;
+  t.pos = p.pos[k];
+  t.vel = p.vel[k];
+  t.rho = p.rho[k];
+  const bool prev = p.vel_prev.size() == p.size() && p.rho_prev.size() == p.size();
+  t.vel_prev = prev ? p.vel_prev[k] : p.vel[k];
+  t.rho_prev = prev ? p.rho_prev[k] : p.rho[k];
+  t.id = p.id[k];
+  t.mk = p.mk[k];
+  t.type = p.type[k];
+  t.boundmode = p.boundmode.size() == p.size() ? p.boundmode[k] : kBoundModeDbc;
+  return t;
+}
+
+}  // namespace
+
+void CudaBackend::remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
+                                    const ParticleArrays& halo) {
+  // The boundary particles keep their bound-list slots (and normals) only while they stay: fixed
+  // walls never travel between rebalancings, which take the full exchange (upload_with_halo).
+  const auto refuse_boundary = [](const char* what) {
+    fail("remove_and_append: ", what, " (a boundary particle with a normal changed ranks between rebalancings; "
+         "run with --mpi-full-exchange)");
+  };
+  if (has_normals_)
+    for (size_t k = 0; k < owned.size(); ++k)
+      if (owned.type[k] != uint8_t(ParticleType::Fluid)) refuse_boundary("a boundary particle arrived");
+  for (uint32_t i : remove)
+    if (i >= n_) fail("remove_and_append: index ", i, " of ", n_, " particles");
+  if (remove.size() > n_ - halo_count_)
+    fail("remove_and_append: ", remove.size(), " to remove of ", n_ - halo_count_, " owned particles");
+  flagged_at_tail_ = false;
+  corrector_stage_next_ = false;
+
+  // The stable partition (a 1-bit radix sort): the particles that stay first, in their order.
+  const size_t arrivals = owned.size() + halo.size();
+  const TravelStaging st = reserve_travel_staging(std::max(remove.size(), arrivals));
+  if (boundary_removed_.empty()) boundary_removed_.allocate(sizeof(uint32_t));
+  cuda_check(cudaMemsetAsync(boundary_removed_.as<void>(), 0, sizeof(uint32_t), stream_), "cudaMemsetAsync");
+  if (!remove.empty()) {
+    std::memcpy(st.host_index, remove.data(), remove.size() * sizeof(uint32_t));
+    cuda_check(cudaMemcpyAsync(st.dev_index, st.host_index, remove.size() * sizeof(uint32_t), cudaMemcpyHostToDevice,
+                               stream_),
+               "cudaMemcpyAsync");
+  }
+  launch_exchange_keys(view(), st.dev_index, uint32_t(remove.size()), sort_keys(), boundary_removed_.as<uint32_t>(),
+                       stream_);
+  if (halo_count_ > 0 || !remove.empty()) sort_and_permute(1, false);
+  uint32_t boundary_removed = 0;
+  cuda_check(cudaMemcpyAsync(&boundary_removed, boundary_removed_.as<void>(), sizeof(uint32_t), cudaMemcpyDeviceToHost,
+                             stream_),
+             "cudaMemcpyAsync");
+  cuda_check(cudaStreamSynchronize(stream_), "remove_and_append");
+  if (boundary_removed > 0 && has_normals_) refuse_boundary("a boundary particle left");
+
+  // The arrivals behind them: owned first, then the halo copies.
+  n_ -= halo_count_ + uint32_t(remove.size());
+  const uint32_t kept = n_;
+  reserve_particles(size_t(kept) + arrivals);
+  if (halo_.empty()) {  // upload() held no halo copy: every flag is 0 so far
+    halo_.allocate(capacity_);
+    cuda_check(cudaMemsetAsync(halo_.as<void>(), 0, capacity_, stream_), "cudaMemsetAsync");
+  }
+  for (size_t k = 0; k < owned.size(); ++k) st.host_particles[k] = traveller(owned, k);
+  for (size_t k = 0; k < halo.size(); ++k) st.host_particles[owned.size() + k] = traveller(halo, k);
+  if (arrivals)
+    cuda_check(cudaMemcpyAsync(st.dev_particles, st.host_particles, arrivals * sizeof(TravellingParticle),
+                               cudaMemcpyHostToDevice, stream_),
+               "cudaMemcpyAsync");
+  n_ = kept + uint32_t(arrivals);
+  halo_count_ = uint32_t(halo.size());
+  active_ = n_;
+  launch_travel_append(integration_args(), kept, st.dev_particles, uint32_t(arrivals), uint32_t(owned.size()), stream_);
+  // The staging is written again by the next call, after this copy: wait for it here.
+  cuda_check(cudaStreamSynchronize(stream_), "remove_and_append");
+  cuda_check(cudaGetLastError(), "travel append kernel");
+}
+
+}  // namespace sph

@@ -21,13 +21,16 @@ int main(int argc, char** argv) {
   app.add_option("--length", s.length, "inner tank length along x (m)")->check(CLI::PositiveNumber);
   app.add_option("--width", s.width, "inner tank width along y (m, 3D)")->check(CLI::PositiveNumber);
   app.add_option("--depth", depth, "water depth (m)")->check(CLI::PositiveNumber);
+  bool mdbc = false;
+  app.add_flag("--mdbc", mdbc, "the new mDBC (SlipMode 2) with the walls' normals to the inner tank, instead of DBC");
   CLI11_PARSE(app, argc, argv);
   try {
     s.fluid_length = s.length;
     s.fluid_width = s.width;
     s.fluid_height = depth;
     s.height = 1.2 * depth;
-    const sph::bench::TankCase c = sph::bench::build_tank_case(s);
+    sph::bench::TankCase c = sph::bench::build_tank_case(s);
+    if (mdbc) sph::bench::use_new_mdbc(c, s);
     const auto slash = out.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "." : out.substr(0, slash);
     const std::string name = slash == std::string::npos ? out : out.substr(slash + 1);

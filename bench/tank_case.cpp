@@ -1,5 +1,6 @@
 #include "tank_case.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -8,6 +9,23 @@
 namespace sph::bench {
 
 namespace fs = std::filesystem;
+
+void use_new_mdbc(TankCase& c, const TankCaseSpec& s) {
+  ParticleArrays& p = c.particles;
+  const double support = 2 * c.cd.constants.h;
+  p.normal.assign(p.size(), Vec3f{});
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.type[i] == uint8_t(ParticleType::Fluid)) continue;
+    const Vec3d& x = p.pos[i];
+    const Vec3d in{std::clamp(x.x, 0.0, s.length), s.dim == 3 ? std::clamp(x.y, 0.0, s.width) : x.y,
+                   std::max(x.z, 0.0)};
+    const Vec3d n = in - x;
+    if (norm(n) <= support) p.normal[i] = Vec3f(n);
+  }
+  c.cd.has_normals = true;
+  c.cd.parameters.boundary = BoundaryMethod::MDBC;
+  c.cd.parameters.slip_mode = SlipMode::NoSlip;
+}
 
 TankCase build_tank_case(const TankCaseSpec& s) {
   TankCase out;

@@ -39,6 +39,12 @@ struct TankCase {
 
 TankCase build_tank_case(const TankCaseSpec& spec);
 
+// The new mDBC (SlipMode 2) on the tank of `spec`: each wall particle within 2h of the inner box
+// (the fluid's side of the walls, floor and sides) gets the normal to it, n_b = x_in - x_b, the
+// vector to the nearest point of the box, as gencase's normals point from a boundary particle
+// to the boundary.
+void use_new_mdbc(TankCase& c, const TankCaseSpec& spec);
+
 // Writes DIR/NAME.xml and DIR/NAME.bin (DIR is created); returns DIR/NAME, the `solve` argument.
 std::string write_tank_case(const TankCase& c, const std::string& dir, const std::string& name);
 

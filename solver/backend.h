@@ -97,6 +97,11 @@ struct ExchangeStats {
   // particle downloaded and uploaded); rebalancing: the full ones that moved the slab cuts.
   uint64_t incremental = 0, full = 0, rebalancing = 0;
   uint64_t migrated = 0;  // particles that changed rank in the steps' exchanges, over all ranks
+  // The halo refreshes (rank 0's count), those overlapped with the interior interaction, and the
+  // seconds spent waiting for them to arrive (MPI_Wait; the mean over the ranks); interior_share:
+  // the share of the owned particles those interactions computed while the halo travelled.
+  uint64_t refreshes = 0, overlapped_refreshes = 0;
+  double refresh_wait = 0, interior_share = 0;
 };
 
 // What every backend refuses in setup() (gencase and solve check the case first,

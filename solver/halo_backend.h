@@ -18,6 +18,13 @@
 
 namespace sph {
 
+// The owned particles whose coordinate along `axis` lies strictly between lo and hi: no halo copy
+// can be within their kernel support during an interaction (docs/DESIGN.md section 7.8).
+struct SlabInterior {
+  int axis = 0;
+  double lo = 0, hi = 0;
+};
+
 class HaloBackend : public Backend {
  public:
   // Particles [owned_count, p.size()) are halo copies.
@@ -31,6 +38,24 @@ class HaloBackend : public Backend {
   virtual void set_halo_states(const std::vector<uint32_t>& index, const std::vector<HaloState>& states) = 0;
   // The largest |x_axis - x^n_axis| of the owned particles (x^n: the Symplectic predictor's start).
   virtual double max_owned_displacement(int axis) = 0;
+
+  // The halo refresh overlapped with the interaction (docs/DESIGN.md section 7.8). Whether
+  // refresh_neighbours() reads the halo copies' state (the CPU backend sorts them into its cells
+  // again): where it does (the default), the refresh before it finishes first; where not, that
+  // refresh may stay in flight until interact().
+  virtual bool refresh_neighbours_reads_halo() const { return true; }
+  // interact() in two parts around a halo refresh in flight: interact_interior(band) computes the
+  // owned particles of `band` (their pair sums, and the per-particle values every owned particle's
+  // neighbours read), reading nothing of a halo copy nor anything a refresh writes, and returns how
+  // many particles' sums it computed; once the refresh has finished, interact_rest() computes every
+  // other particle and returns what interact() returns for the whole pass, bitwise (the same pair
+  // sums in the same order, the reductions over both parts, the flagged count). The default
+  // computes nothing in the first part and calls interact() in the second.
+  virtual size_t interact_interior(const SlabInterior& band) {
+    (void)band;
+    return 0;
+  }
+  virtual InteractionResult interact_rest() { return interact(); }
 
   // The in-place exchange (docs/DESIGN.md section 7.8). A backend that returns true keeps its
   // particles from step to step and the exchanges change only those that travel, through the

@@ -118,6 +118,10 @@ int main(int argc, char** argv) {
                "under mpirun: every step's exchange downloads and uploads all of a rank's particles, as the GPU "
                "backend does, instead of moving only the migrants and the halo in place (the CPU's default; for "
                "comparisons)");
+  app.add_flag("--mpi-no-overlap", opt.mpi_no_overlap,
+               "under mpirun: every halo refresh finishes before the pass that follows it, instead of staying in "
+               "flight while the interaction computes the particles no halo copy can reach (the default where the "
+               "pass allows it; for comparisons)");
   app.add_flag("--quiet", opt.quiet, "no progress line or summary");
   try {
     app.parse(argc, argv);

@@ -66,10 +66,19 @@ class CpuBackend final : public HaloBackend {
   void copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p) override;
   void remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
                          const ParticleArrays& halo) override;
+  // refresh_neighbours_reads_halo(): the default (true), since the cell list is built again.
+  size_t interact_interior(const SlabInterior& band) override;  // cpu_interaction.cpp
+  InteractionResult interact_rest() override;
 
  private:
+  // Which particles a pass of the interaction computes: every one (interact()), or the two parts
+  // of an interaction split around a halo refresh (interact_interior, interact_rest).
+  enum class InteractionPart { All, Interior, Rest };
+  // computed: how many particles' pair sums the pass computed.
+  InteractionResult run_interaction(InteractionPart part, size_t& computed);
   template <class O>
-  InteractionResult interact_impl();
+  InteractionResult interact_impl(InteractionPart part, size_t& computed);
+  bool in_interior(size_t i) const;
   template <class O>
   void sps_pass();
   // The mDBC pass (cpu/cpu_mdbc.h) and the shifting pass (cpu/cpu_shifting.h), for one
@@ -133,6 +142,9 @@ class CpuBackend final : public HaloBackend {
     std::vector<Sym3f> s;
   } tmp_;
   int variant_ = -1;
+  SlabInterior interior_;                // the band of the last interact_interior()
+  InteractionResult interior_result_;    // its reductions, until interact_rest()
+  bool interior_done_ = false;
   BackendTimings timings_;
 };
 

@@ -3,10 +3,12 @@
 // variants of solver/physics/variants.h and the generic path.
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "solver/cpu/cpu_backend.h"
 #include "solver/cpu/neighbour_source.h"
+#include "solver/mpi/slab_decomposition.h"
 #include "solver/physics/walls.h"
 
 namespace sph {
@@ -34,13 +36,23 @@ void CpuBackend::sps_pass() {
   }
 }
 
+bool CpuBackend::in_interior(size_t i) const {
+  const double x = mpi::axis_value(pos_[i], interior_.axis);
+  return x > interior_.lo && x < interior_.hi;
+}
+
+// The parts of a split pass: the interior computes the pressures of every owned particle (the
+// interior's neighbours are owned) and the pair sums of the particles in the band; the rest, the
+// halo copies' pressures (from their refreshed density) and the other owned particles' sums.
 template <class O>
-InteractionResult CpuBackend::interact_impl() {
+InteractionResult CpuBackend::interact_impl(InteractionPart part, size_t& computed) {
   const PhysicsParams& p = setup_.physics;
   const size_t n = cells_.active_count();
   const bool cubic = O::kernel(p) == KernelType::CubicSpline;
+  const bool all = part == InteractionPart::All, rest = part == InteractionPart::Rest;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < n; ++i) {
+    if (!all && is_halo(i) != rest) continue;
     press_[i] = tait_pressure(p.eos, rho_[i]);
     if (cubic) tensile_[i] = tensile_coef(press_[i], rho_[i]);
   }
@@ -52,9 +64,12 @@ InteractionResult CpuBackend::interact_impl() {
   const double support2 = walk_support2<double>(p);
   const bool all_vel = setup_.dt_all_particles;
   double max_ace2 = 0, max_vel2 = 0, max_visc = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : max_ace2, max_vel2, max_visc)
+  size_t count = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : max_ace2, max_vel2, max_visc) reduction(+ : count)
   for (size_t i = 0; i < n; ++i) {
     if (is_halo(i)) continue;  // several ranks: its owner computes it
+    if (!all && in_interior(i) == rest) continue;
+    ++count;
     if (type_[i] == uint8_t(ParticleType::Fluid)) {
       const SelfData si = src.self(uint32_t(i));
       FluidAccum a;
@@ -88,22 +103,53 @@ InteractionResult CpuBackend::interact_impl() {
   r.reductions.max_ace = std::sqrt(max_ace2);
   r.reductions.max_vel = std::sqrt(max_vel2);
   r.reductions.max_visc = max_visc;
+  computed = count;
+  if (part == InteractionPart::Interior) return r;
   r.flagged = id_.size() - n;
   for (size_t i = n; i < id_.size(); ++i) r.flagged -= is_halo(i);  // a flagged halo copy: its owner counts it
   return r;
 }
 
-InteractionResult CpuBackend::interact() {
+InteractionResult CpuBackend::run_interaction(InteractionPart part, size_t& computed) {
   const double t0 = omp_get_wtime();
   InteractionResult r;
   switch (variant_) {
 #define SPH_CPU_VARIANT_CASE(i, D, K, V, DD, B, S) \
-  case i: r = interact_impl<FixedVariant<D, K, V, DD, B, S>>(); break;
+  case i: r = interact_impl<FixedVariant<D, K, V, DD, B, S>>(part, computed); break;
     SPH_FIXED_VARIANTS(SPH_CPU_VARIANT_CASE)
 #undef SPH_CPU_VARIANT_CASE
-    default: r = interact_impl<GenericVariant>(); break;
+    default: r = interact_impl<GenericVariant>(part, computed); break;
   }
   timings_.interaction += omp_get_wtime() - t0;
+  return r;
+}
+
+InteractionResult CpuBackend::interact() {
+  size_t computed = 0;
+  return run_interaction(InteractionPart::All, computed);
+}
+
+size_t CpuBackend::interact_interior(const SlabInterior& band) {
+  // SPS reads its neighbours' tau, a pass over every particle before the pair sums (several ranks refuse it).
+  if (setup_.physics.sps) fail("interact_interior: the SPS turbulence model cannot split the interaction");
+  if (interior_done_) fail("interact_interior: called twice without interact_rest()");
+  interior_ = band;
+  size_t computed = 0;
+  interior_result_ = run_interaction(InteractionPart::Interior, computed);
+  interior_done_ = true;
+  return computed;
+}
+
+InteractionResult CpuBackend::interact_rest() {
+  if (!interior_done_) fail("interact_rest: without interact_interior() first");
+  interior_done_ = false;
+  size_t computed = 0;
+  InteractionResult r = run_interaction(InteractionPart::Rest, computed);
+  // The maxima of the two parts are the whole pass's: max commutes with sqrt (both monotone and
+  // correctly rounded), so this equals the square root of the largest square.
+  StepReductions& m = r.reductions;
+  const StepReductions& a = interior_result_.reductions;
+  m = {std::max(m.max_ace, a.max_ace), std::max(m.max_vel, a.max_vel), std::max(m.max_visc, a.max_visc)};
   return r;
 }
 

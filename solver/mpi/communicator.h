@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "common/error.h"
+
 #if defined(SPH_HAVE_MPI)
 #include <mpi.h>
 #endif
@@ -61,6 +63,57 @@ std::vector<std::vector<T>> all_to_all(const std::vector<std::vector<T>>& send) 
   }
   return recv;
 }
+
+// An MPI_Ialltoallv of T (as bytes) whose counts both sides know beforehand, so that no count
+// travels: the halo refresh, whose lists hold for the whole step (docs/DESIGN.md section 7.8).
+// start() posts it and returns; finish() waits for it. The buffers are kept between exchanges.
+template <class T>
+class KnownCountsAllToAll {
+ public:
+  // The elements for rank r go to send_buffer()[send_begin(r), send_begin(r + 1)).
+  void set_counts(const std::vector<size_t>& send, const std::vector<size_t>& recv) {
+    if (pending()) fail("KnownCountsAllToAll::set_counts: an exchange is in flight");
+    layout(send, scount_, sdispl_, sbuf_);
+    layout(recv, rcount_, rdispl_, rbuf_);
+  }
+  std::vector<T>& send_buffer() { return sbuf_; }
+  size_t send_begin(int r) const { return size_t(sdispl_[size_t(r)]) / sizeof(T); }
+  size_t recv_begin(int r) const { return size_t(rdispl_[size_t(r)]) / sizeof(T); }
+
+  void start() {
+    if (pending()) fail("KnownCountsAllToAll::start: the previous exchange was not finished");
+    MPI_Ialltoallv(sbuf_.data(), scount_.data(), sdispl_.data(), MPI_BYTE, rbuf_.data(), rcount_.data(),
+                   rdispl_.data(), MPI_BYTE, MPI_COMM_WORLD, &request_);
+  }
+  bool pending() const { return request_ != MPI_REQUEST_NULL; }
+  // Waits (MPI_Wait); the seconds waited are added to `waited`. The elements from rank r lie at
+  // [recv_begin(r), recv_begin(r + 1)) of the result.
+  const std::vector<T>& finish(double& waited) {
+    const double t0 = MPI_Wtime();
+    MPI_Wait(&request_, MPI_STATUS_IGNORE);
+    waited += MPI_Wtime() - t0;
+    return rbuf_;
+  }
+
+ private:
+  static void layout(const std::vector<size_t>& counts, std::vector<int>& bytes, std::vector<int>& displ,
+                     std::vector<T>& buf) {
+    bytes.resize(counts.size());
+    displ.resize(counts.size() + 1);
+    size_t total = 0;
+    for (size_t r = 0; r < counts.size(); ++r) {
+      displ[r] = int(total * sizeof(T));
+      bytes[r] = int(counts[r] * sizeof(T));
+      total += counts[r];
+    }
+    displ[counts.size()] = int(total * sizeof(T));
+    buf.resize(total);
+  }
+
+  std::vector<int> scount_, sdispl_, rcount_, rdispl_;
+  std::vector<T> sbuf_, rbuf_;
+  MPI_Request request_ = MPI_REQUEST_NULL;
+};
 
 // Every rank's `mine`, concatenated in rank order, on every rank (all) or on rank 0 (root only;
 // the others get nothing).

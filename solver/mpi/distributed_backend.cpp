@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <type_traits>
 
 #include "common/error.h"
@@ -31,8 +32,9 @@ static_assert(std::is_trivially_copyable_v<HaloState>);
 
 class DistributedBackend final : public Backend {
  public:
-  DistributedBackend(std::vector<double> fixed_cuts, DeviceKind kind, bool announce, bool full_exchange)
-      : rank_(world_rank()), ranks_(world_size()), cuts_(std::move(fixed_cuts)), fixed_(!cuts_.empty()) {
+  DistributedBackend(std::vector<double> fixed_cuts, DeviceKind kind, bool announce, bool full_exchange, bool overlap)
+      : rank_(world_rank()), ranks_(world_size()), cuts_(std::move(fixed_cuts)), fixed_(!cuts_.empty()),
+        overlap_(overlap) {
     if (fixed_ && int(cuts_.size()) != ranks_ - 1)
       fail("--slab-cuts: expected ", ranks_ - 1, " cuts for ", ranks_, " ranks, got ", cuts_.size());
     if (fixed_ && !std::is_sorted(cuts_.begin(), cuts_.end()))
@@ -150,23 +152,44 @@ class DistributedBackend final : public Backend {
     ExchangeStats s = stats_;
     s.used = true;
     MPI_Allreduce(&stats_.migrated, &s.migrated, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+    s.refreshes = refreshes_;
+    s.overlapped_refreshes = overlapped_;
+    MPI_Allreduce(&refresh_wait_, &s.refresh_wait, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    s.refresh_wait /= ranks_;
+    uint64_t interior[2] = {};
+    MPI_Allreduce(interior_particles_, interior, 2, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+    s.interior_share = interior[1] ? double(interior[0]) / double(interior[1]) : 0;
     return s;
   }
 
   void refresh_neighbours() override {
     check_drift();
-    refresh_halo();
-    inner_->refresh_neighbours();  // the CPU sorts again, the GPU keeps the predictor's cells
+    begin_refresh();
+    // The CPU sorts again (it needs the halo's positions), the GPU keeps the predictor's cells.
+    if (!overlap_ || inner_->refresh_neighbours_reads_halo()) finish_refresh();
+    inner_->refresh_neighbours();
     map_ids();
   }
 
   void boundary_correction(Stage stage, const MotionStep* motions, int motion_count) override {
+    finish_refresh();  // the ghost nodes read the halo
     inner_->boundary_correction(stage, motions, motion_count);
-    if (wall_corrects(setup_.physics.bound, stage)) refresh_halo();  // corrected density, BoundMode, t_b
+    if (!wall_corrects(setup_.physics.bound, stage)) return;
+    begin_refresh();  // corrected density, BoundMode, t_b
+    if (!overlap_) finish_refresh();
   }
 
   InteractionResult interact() override {
-    InteractionResult r = inner_->interact();
+    InteractionResult r;
+    if (refresh_.pending()) {  // the interior particles first, while the halo travels
+      interior_particles_[0] += inner_->interact_interior(interior_band());
+      interior_particles_[1] += inner_->size();
+      finish_refresh();
+      r = inner_->interact_rest();
+      ++overlapped_;
+    } else {
+      r = inner_->interact();
+    }
     double mx[3] = {r.reductions.max_ace, r.reductions.max_vel, r.reductions.max_visc}, gmx[3];
     unsigned long long flagged = r.flagged + pending_.size(), gflagged = 0;
     MPI_Allreduce(mx, gmx, 3, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
@@ -369,40 +392,72 @@ class DistributedBackend final : public Backend {
     exchange_time_ += now() - t0;
   }
 
-  // The halo copies take their owners' state now (same lists as the step's halo exchange): one
-  // bulk read of every state sent and one bulk write of every state received.
-  void refresh_halo() {
+  // The halo refresh (same lists as the step's halo exchange, so the counts are known): the halo
+  // copies take their owners' state. begin_refresh() makes one bulk read of every state sent and
+  // posts the exchange; finish_refresh() waits for it and makes one bulk write of every state
+  // received, with the ids' indices as they are then (a sort may come in between).
+  void begin_refresh() {
     const double t0 = now();
     index_.clear();
     for (int q = 0; q < ranks_; ++q)
       for (uint32_t id : send_ids_[size_t(q)])
         if (index_of_id_[id] != kNoIndex) index_.push_back(index_of_id_[id]);
     inner_->halo_states(index_, states_);
-    std::vector<std::vector<HaloState>> send(static_cast<size_t>(ranks_));
-    size_t at = 0;
+    std::vector<size_t> send_counts(static_cast<size_t>(ranks_)), recv_counts(static_cast<size_t>(ranks_));
+    for (int q = 0; q < ranks_; ++q) {
+      send_counts[size_t(q)] = send_ids_[size_t(q)].size();
+      recv_counts[size_t(q)] = recv_ids_[size_t(q)].size();
+    }
+    refresh_.set_counts(send_counts, recv_counts);
+    std::vector<HaloState>& send = refresh_.send_buffer();
+    size_t at = 0, k = 0;
     for (int q = 0; q < ranks_; ++q)
       for (uint32_t id : send_ids_[size_t(q)]) {
-        HaloState s;
+        HaloState& s = send[k++];
         if (index_of_id_[id] != kNoIndex) {
           s = states_[at++];
         } else {  // collected since the exchange: gone for the neighbours too
+          s = HaloState{};
           s.excl = kExclOut;
           s.gone = 1;
         }
-        send[size_t(q)].push_back(s);
       }
-    const std::vector<std::vector<HaloState>> got = all_to_all(send);
+    refresh_.start();
+    ++refreshes_;
+    exchange_time_ += now() - t0;
+  }
+
+  void finish_refresh() {
+    if (!refresh_.pending()) return;
+    const double t0 = now();
+    const std::vector<HaloState>& got = refresh_.finish(refresh_wait_);
     index_.clear();
     states_.clear();
-    for (int q = 0; q < ranks_; ++q)
-      for (size_t k = 0; k < got[size_t(q)].size(); ++k) {
+    for (int q = 0; q < ranks_; ++q) {
+      const size_t from = refresh_.recv_begin(q);
+      for (size_t k = 0; k < recv_ids_[size_t(q)].size(); ++k) {
         const uint32_t i = index_of_id_[recv_ids_[size_t(q)][k]];
         if (i == kNoIndex) continue;
         index_.push_back(i);
-        states_.push_back(got[size_t(q)][k]);
+        states_.push_back(got[from + k]);
       }
+    }
     inner_->set_halo_states(index_, states_);
     exchange_time_ += now() - t0;
+  }
+
+  // The owned particles that no halo copy can reach (HaloBackend::interact_interior). A halo copy
+  // lay outside this slab [lo, hi) at the step's exchange and has moved at most m/2 along the slab
+  // axis since (check_drift), so within the slab less 2h + m/2 from each face no owned particle has
+  // a halo copy closer than 2h, the kernel's support, along the axis; a periodic increment along
+  // the slab axis (the walk's query shifted by it across the seam) widens that by its length.
+  SlabInterior interior_band() const {
+    const PhysicsParams& ph = setup_.physics;
+    double reach = 2.0 * double(ph.h) + 0.5 * margin_;
+    if (ph.periodic_incs.axis >= 0) reach += std::fabs(axis_value(ph.periodic_incs.inc, axis_));
+    const double inf = std::numeric_limits<double>::infinity();
+    const double lo = rank_ > 0 ? cuts_[size_t(rank_ - 1)] : -inf, hi = rank_ < ranks_ - 1 ? cuts_[size_t(rank_)] : inf;
+    return {axis_, lo + reach, hi - reach};
   }
 
   // The halo lists hold for the whole step: no owned particle may have moved along the slab
@@ -431,7 +486,7 @@ class DistributedBackend final : public Backend {
   std::vector<ExcludedParticle> pending_;
   std::vector<std::vector<uint32_t>> send_ids_, recv_ids_;
   std::vector<uint32_t> index_of_id_;
-  std::vector<uint32_t> index_;   // scratch of refresh_halo and exchange_in_place
+  std::vector<uint32_t> index_;   // scratch of the refresh and of exchange_in_place
   std::vector<HaloState> states_;
   std::vector<double> coord_;     // exchange_in_place's scratch
   ParticleArrays travel_;         // records_of's scratch
@@ -439,13 +494,18 @@ class DistributedBackend final : public Backend {
   uint64_t migrated_ = 0;
   ExchangeStats stats_;
   double exchange_time_ = 0;
+  const bool overlap_;  // the refreshes before an interaction overlap it (solve --mpi-no-overlap: not)
+  KnownCountsAllToAll<HaloState> refresh_;
+  uint64_t refreshes_ = 0, overlapped_ = 0;
+  uint64_t interior_particles_[2] = {};  // over the overlapped interactions: computed in the interior, owned
+  double refresh_wait_ = 0;  // this rank's seconds in the refresh's MPI_Wait
 };
 
 }  // namespace
 
 std::unique_ptr<Backend> make_distributed_backend(std::vector<double> fixed_cuts, DeviceKind kind, bool announce,
-                                                  bool full_exchange) {
-  return std::make_unique<DistributedBackend>(std::move(fixed_cuts), kind, announce, full_exchange);
+                                                  bool full_exchange, bool overlap) {
+  return std::make_unique<DistributedBackend>(std::move(fixed_cuts), kind, announce, full_exchange, overlap);
 }
 
 }  // namespace sph::mpi

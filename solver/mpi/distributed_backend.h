@@ -16,7 +16,9 @@ namespace sph::mpi {
 // node's devices) and, with `announce`, prints which, with whether MPI is CUDA-aware.
 // `full_exchange` (solve --mpi-full-exchange): every step's exchange downloads and uploads every
 // owned particle, also where the backend could exchange in place (HaloBackend::exchanges_in_place).
+// `overlap` (solve --mpi-no-overlap: false): a halo refresh that precedes an interaction stays in
+// flight while the backend computes the particles no halo copy can reach (HaloBackend::interact_interior).
 std::unique_ptr<Backend> make_distributed_backend(std::vector<double> fixed_cuts, DeviceKind kind, bool announce,
-                                                  bool full_exchange);
+                                                  bool full_exchange, bool overlap);
 
 }  // namespace sph::mpi

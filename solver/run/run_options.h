@@ -40,6 +40,7 @@ struct RunOptions {
   // (ranks - 1 of them); empty: particle-count quantiles, rebalanced.
   std::vector<double> slab_cuts;
   bool mpi_full_exchange = false;  // every step's exchange moves every owned particle (not in place)
+  bool mpi_no_overlap = false;     // every halo refresh finishes before the pass that follows it
   // Tests only: called after each step (its number) and before its health check, e.g. to put a
   // bad value into the backend's state.
   std::function<void(uint64_t step, Backend& backend)> after_step;

@@ -175,6 +175,7 @@ void check_probe_options(const RunOptions& opt) {
     fail("--probe: not supported on several MPI ranks yet (", mpi::world_size(), " ranks); run on one rank");
   if (mpi::world_size() == 1 && !opt.slab_cuts.empty()) fail("--slab-cuts: only for a run on several MPI ranks");
   if (mpi::world_size() == 1 && opt.mpi_full_exchange) fail("--mpi-full-exchange: only for a run on several MPI ranks");
+  if (mpi::world_size() == 1 && opt.mpi_no_overlap) fail("--mpi-no-overlap: only for a run on several MPI ranks");
 }
 
 // ---- Set up.
@@ -275,7 +276,7 @@ std::unique_ptr<Backend> set_up_backend(const RunOptions& opt, const CaseDescrip
   std::unique_ptr<Backend> b;
   if (mpi::world_size() > 1) {
 #if defined(SPH_HAVE_MPI)
-    b = mpi::make_distributed_backend(opt.slab_cuts, kind, opt.rank_lines, opt.mpi_full_exchange);
+    b = mpi::make_distributed_backend(opt.slab_cuts, kind, opt.rank_lines, opt.mpi_full_exchange, !opt.mpi_no_overlap);
 #endif
   } else {
     b = make_backend(kind);
@@ -571,6 +572,11 @@ RunSummary Run::summary(uint64_t step0) const {
       std::printf("solve: exchanges: %llu incremental, %llu full (%llu rebalancing); %llu particles migrated\n",
                   (unsigned long long)ex.incremental, (unsigned long long)ex.full, (unsigned long long)ex.rebalancing,
                   (unsigned long long)ex.migrated);
+    if (ex.used)
+      std::printf("solve: halo refreshes: %llu, %llu overlapped with the interior interaction (%.1f %% of the owned "
+                  "particles); %.4f s waiting for them (mean over the ranks)\n",
+                  (unsigned long long)ex.refreshes, (unsigned long long)ex.overlapped_refreshes,
+                  100 * ex.interior_share, ex.refresh_wait);
     if (have_boundmode) print_boundmode_summary(last, bm_sum_, bm_steps_);
   }
   if (dt_at_min_)

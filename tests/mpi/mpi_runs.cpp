@@ -78,27 +78,12 @@ int solve(const std::string& case_path, const std::string& out, int ranks, const
 
 
 std::string make_case(const std::string& dir, bench::TankCaseSpec s, const CaseOptions& o, bool reversed) {
-  const bool mdbc = o.mdbc;
   bench::TankCase c = bench::build_tank_case(s);
   if (o.verlet) c.cd.parameters.step_algorithm = StepAlgorithm::Verlet;
   c.cd.parameters.shifting = o.shifting;
   if (o.rhop_out_min > 0) c.cd.parameters.rhop_out_min = o.rhop_out_min;
   ParticleArrays& p = c.particles;
-  if (mdbc) {
-    const double support = 2 * c.cd.constants.h;
-    p.normal.assign(p.size(), Vec3f{});
-    for (size_t i = 0; i < p.size(); ++i) {
-      if (p.type[i] == uint8_t(ParticleType::Fluid)) continue;
-      const Vec3d& x = p.pos[i];
-      const Vec3d in{std::clamp(x.x, 0.0, s.length), s.dim == 3 ? std::clamp(x.y, 0.0, s.width) : x.y,
-                     std::max(x.z, 0.0)};
-      const Vec3d n = in - x;
-      if (norm(n) <= support) p.normal[i] = Vec3f(n);
-    }
-    c.cd.has_normals = true;
-    c.cd.parameters.boundary = BoundaryMethod::MDBC;
-    c.cd.parameters.slip_mode = SlipMode::NoSlip;
-  }
+  if (o.mdbc) bench::use_new_mdbc(c, s);
   if (reversed) {
     const mpi::RecordLayout layout = mpi::layout_of(p);
     ParticleArrays r = mpi::empty_arrays(layout, p.size());

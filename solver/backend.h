@@ -97,11 +97,16 @@ struct ExchangeStats {
   // particle downloaded and uploaded); rebalancing: the full ones that moved the slab cuts.
   uint64_t incremental = 0, full = 0, rebalancing = 0;
   uint64_t migrated = 0;  // particles that changed rank in the steps' exchanges, over all ranks
-  // The halo refreshes (rank 0's count), those overlapped with the interior interaction, and the
-  // seconds spent waiting for them to arrive (MPI_Wait; the mean over the ranks); interior_share:
-  // the share of the owned particles those interactions computed while the halo travelled.
-  uint64_t refreshes = 0, overlapped_refreshes = 0;
-  double refresh_wait = 0, interior_share = 0;
+  // The halo refreshes a rank made; those that precede an interaction with no other pass reading
+  // the halo in between (deferrable); those deferred (still in flight when interact() began: the
+  // backend computed its interior particles meanwhile, HaloBackend::interact_interior; none with
+  // solve --mpi-no-overlap). The seconds spent waiting for the deferrable refreshes and for the
+  // others to arrive (MPI_Wait) and in the interaction's reductions (MPI_Allreduce, where the
+  // ranks' imbalance shows), each the mean over the ranks. interior_share: the share of the owned
+  // particles the deferred refreshes' interactions computed while the halo travelled.
+  uint64_t refreshes = 0, refreshes_before_interaction = 0, deferred_refreshes = 0;
+  double refresh_before_interaction_wait = 0, other_refresh_wait = 0, reduction_wait = 0;
+  double interior_share = 0;
 };
 
 // What every backend refuses in setup() (gencase and solve check the case first,

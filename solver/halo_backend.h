@@ -9,6 +9,7 @@
 // not downloaded, counted by size() or reported as excluded. Their state is their owners',
 // written by set_halo_states() before any pass reads it.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,10 +50,12 @@ class HaloBackend : public Backend {
   // neighbours read), reading nothing of a halo copy nor anything a refresh writes, and returns how
   // many particles' sums it computed; once the refresh has finished, interact_rest() computes every
   // other particle and returns what interact() returns for the whole pass, bitwise (the same pair
-  // sums in the same order, the reductions over both parts, the flagged count). The default
-  // computes nothing in the first part and calls interact() in the second.
-  virtual size_t interact_interior(const SlabInterior& band) {
-    (void)band;
+  // sums in the same order, the reductions over both parts, the flagged count). The first part
+  // calls `progress` now and then from the calling thread (between blocks of particles), for the
+  // refresh to move on meanwhile. The default computes nothing in the first part and calls
+  // interact() in the second.
+  virtual size_t interact_interior(const SlabInterior& band, const std::function<void()>& progress) {
+    (void)band, (void)progress;
     return 0;
   }
   virtual InteractionResult interact_rest() { return interact(); }

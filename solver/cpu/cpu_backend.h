@@ -67,17 +67,18 @@ class CpuBackend final : public HaloBackend {
   void remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
                          const ParticleArrays& halo) override;
   // refresh_neighbours_reads_halo(): the default (true), since the cell list is built again.
-  size_t interact_interior(const SlabInterior& band) override;  // cpu_interaction.cpp
+  size_t interact_interior(const SlabInterior& band, const std::function<void()>& progress) override;  // cpu_interaction.cpp
   InteractionResult interact_rest() override;
 
  private:
   // Which particles a pass of the interaction computes: every one (interact()), or the two parts
   // of an interaction split around a halo refresh (interact_interior, interact_rest).
   enum class InteractionPart { All, Interior, Rest };
-  // computed: how many particles' pair sums the pass computed.
-  InteractionResult run_interaction(InteractionPart part, size_t& computed);
+  // computed: how many particles' pair sums the pass computed; progress (Interior only): called
+  // between its blocks of particles.
+  InteractionResult run_interaction(InteractionPart part, size_t& computed, const std::function<void()>* progress = nullptr);
   template <class O>
-  InteractionResult interact_impl(InteractionPart part, size_t& computed);
+  InteractionResult interact_impl(InteractionPart part, size_t& computed, const std::function<void()>* progress);
   bool in_interior(size_t i) const;
   template <class O>
   void sps_pass();
@@ -142,8 +143,8 @@ class CpuBackend final : public HaloBackend {
     std::vector<Sym3f> s;
   } tmp_;
   int variant_ = -1;
-  SlabInterior interior_;                // the band of the last interact_interior()
-  InteractionResult interior_result_;    // its reductions, until interact_rest()
+  SlabInterior interior_;  // the band of the last interact_interior()
+  InteractionResult interior_result_;  // its reductions, until interact_rest()
   bool interior_done_ = false;
   BackendTimings timings_;
 };

@@ -13,6 +13,11 @@
 
 namespace sph {
 
+// How many blocks the interior part of a split pass walks, calling progress() between them: a few
+// calls let MPI move a refresh's messages on (each needs a handshake of both ranks), and each call
+// (MPI_Test) and the OpenMP region each block opens cost microseconds.
+constexpr size_t kInteriorBlocks = 8;
+
 template <class O>
 void CpuBackend::sps_pass() {
   const PhysicsParams& p = setup_.physics;
@@ -45,7 +50,8 @@ bool CpuBackend::in_interior(size_t i) const {
 // interior's neighbours are owned) and the pair sums of the particles in the band; the rest, the
 // halo copies' pressures (from their refreshed density) and the other owned particles' sums.
 template <class O>
-InteractionResult CpuBackend::interact_impl(InteractionPart part, size_t& computed) {
+InteractionResult CpuBackend::interact_impl(InteractionPart part, size_t& computed,
+                                            const std::function<void()>* progress) {
   const PhysicsParams& p = setup_.physics;
   const size_t n = cells_.active_count();
   const bool cubic = O::kernel(p) == KernelType::CubicSpline;
@@ -65,38 +71,45 @@ InteractionResult CpuBackend::interact_impl(InteractionPart part, size_t& comput
   const bool all_vel = setup_.dt_all_particles;
   double max_ace2 = 0, max_vel2 = 0, max_visc = 0;
   size_t count = 0;
+  // The interior part in blocks of the particle range, calling progress() between them (the
+  // reductions accumulate over the blocks).
+  const size_t blocks = progress ? kInteriorBlocks : 1;
+  for (size_t block = 0; block < blocks; ++block) {
+    if (block > 0) (*progress)();
+    const size_t begin = n * block / blocks, end = n * (block + 1) / blocks;
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : max_ace2, max_vel2, max_visc) reduction(+ : count)
-  for (size_t i = 0; i < n; ++i) {
-    if (is_halo(i)) continue;  // several ranks: its owner computes it
-    if (!all && in_interior(i) == rest) continue;
-    ++count;
-    if (type_[i] == uint8_t(ParticleType::Fluid)) {
-      const SelfData si = src.self(uint32_t(i));
-      FluidAccum a;
-      cells_.for_each_neighbour(pos_[i], pos_.data(), support2, [&](uint32_t j, const Vec3d& dr, double r2) {
-        if (j == i) return;
-        fluid_pair<O>(p, si, src(j), Vec3f(dr), float(r2), a);
-      });
-      ace_[i] = a.acc;
-      drho_[i] = fluid_drho<O>(p, a);
-      max_ace2 = fmax(max_ace2, double(norm2(a.acc)));
-      max_vel2 = fmax(max_vel2, double(norm2(si.vel)));
-      max_visc = fmax(max_visc, double(a.visc_dt));
-    } else {
-      ace_[i] = Vec3f{};
-      if (all_vel) max_vel2 = fmax(max_vel2, double(norm2(vel_[i])));
-      if (!wall_integrates_density(O::bound(p), boundmode_.data(), i) || !cell_near_fluid_[grid_.cell_of(pos_[i])]) {
-        drho_[i] = 0;
-        continue;
+    for (size_t i = begin; i < end; ++i) {
+      if (is_halo(i)) continue;  // several ranks: its owner computes it
+      if (!all && in_interior(i) == rest) continue;
+      ++count;
+      if (type_[i] == uint8_t(ParticleType::Fluid)) {
+        const SelfData si = src.self(uint32_t(i));
+        FluidAccum a;
+        cells_.for_each_neighbour(pos_[i], pos_.data(), support2, [&](uint32_t j, const Vec3d& dr, double r2) {
+          if (j == i) return;
+          fluid_pair<O>(p, si, src(j), Vec3f(dr), float(r2), a);
+        });
+        ace_[i] = a.acc;
+        drho_[i] = fluid_drho<O>(p, a);
+        max_ace2 = fmax(max_ace2, double(norm2(a.acc)));
+        max_vel2 = fmax(max_vel2, double(norm2(si.vel)));
+        max_visc = fmax(max_visc, double(a.visc_dt));
+      } else {
+        ace_[i] = Vec3f{};
+        if (all_vel) max_vel2 = fmax(max_vel2, double(norm2(vel_[i])));
+        if (!wall_integrates_density(O::bound(p), boundmode_.data(), i) || !cell_near_fluid_[grid_.cell_of(pos_[i])]) {
+          drho_[i] = 0;
+          continue;
+        }
+        BoundAccum a;
+        const Vec3f vi = vel_[i];
+        const float rhoi = rho_[i];
+        cells_.for_each_neighbour(pos_[i], pos_.data(), support2, [&](uint32_t j, const Vec3d& dr, double r2) {
+          if (j == i || type_[j] != uint8_t(ParticleType::Fluid)) return;
+          bound_pair<O>(p, vi, rhoi, src(j), Vec3f(dr), float(r2), a);
+        });
+        drho_[i] = a.drho;
       }
-      BoundAccum a;
-      const Vec3f vi = vel_[i];
-      const float rhoi = rho_[i];
-      cells_.for_each_neighbour(pos_[i], pos_.data(), support2, [&](uint32_t j, const Vec3d& dr, double r2) {
-        if (j == i || type_[j] != uint8_t(ParticleType::Fluid)) return;
-        bound_pair<O>(p, vi, rhoi, src(j), Vec3f(dr), float(r2), a);
-      });
-      drho_[i] = a.drho;
     }
   }
   InteractionResult r;
@@ -110,15 +123,16 @@ InteractionResult CpuBackend::interact_impl(InteractionPart part, size_t& comput
   return r;
 }
 
-InteractionResult CpuBackend::run_interaction(InteractionPart part, size_t& computed) {
+InteractionResult CpuBackend::run_interaction(InteractionPart part, size_t& computed,
+                                              const std::function<void()>* progress) {
   const double t0 = omp_get_wtime();
   InteractionResult r;
   switch (variant_) {
 #define SPH_CPU_VARIANT_CASE(i, D, K, V, DD, B, S) \
-  case i: r = interact_impl<FixedVariant<D, K, V, DD, B, S>>(part, computed); break;
+  case i: r = interact_impl<FixedVariant<D, K, V, DD, B, S>>(part, computed, progress); break;
     SPH_FIXED_VARIANTS(SPH_CPU_VARIANT_CASE)
 #undef SPH_CPU_VARIANT_CASE
-    default: r = interact_impl<GenericVariant>(part, computed); break;
+    default: r = interact_impl<GenericVariant>(part, computed, progress); break;
   }
   timings_.interaction += omp_get_wtime() - t0;
   return r;
@@ -129,13 +143,13 @@ InteractionResult CpuBackend::interact() {
   return run_interaction(InteractionPart::All, computed);
 }
 
-size_t CpuBackend::interact_interior(const SlabInterior& band) {
+size_t CpuBackend::interact_interior(const SlabInterior& band, const std::function<void()>& progress) {
   // SPS reads its neighbours' tau, a pass over every particle before the pair sums (several ranks refuse it).
   if (setup_.physics.sps) fail("interact_interior: the SPS turbulence model cannot split the interaction");
   if (interior_done_) fail("interact_interior: called twice without interact_rest()");
   interior_ = band;
   size_t computed = 0;
-  interior_result_ = run_interaction(InteractionPart::Interior, computed);
+  interior_result_ = run_interaction(InteractionPart::Interior, computed, &progress);
   interior_done_ = true;
   return computed;
 }

@@ -66,7 +66,9 @@ std::vector<std::vector<T>> all_to_all(const std::vector<std::vector<T>>& send) 
 
 // An MPI_Ialltoallv of T (as bytes) whose counts both sides know beforehand, so that no count
 // travels: the halo refresh, whose lists hold for the whole step (docs/DESIGN.md section 7.8).
-// start() posts it and returns; finish() waits for it. The buffers are kept between exchanges.
+// start() posts it and returns; progress() lets MPI move it on (Open MPI advances a non-blocking
+// exchange only inside MPI calls: without them the data would travel only in finish()); finish()
+// waits for it. The buffers are kept between exchanges.
 template <class T>
 class KnownCountsAllToAll {
  public:
@@ -84,14 +86,21 @@ class KnownCountsAllToAll {
     if (pending()) fail("KnownCountsAllToAll::start: the previous exchange was not finished");
     MPI_Ialltoallv(sbuf_.data(), scount_.data(), sdispl_.data(), MPI_BYTE, rbuf_.data(), rcount_.data(),
                    rdispl_.data(), MPI_BYTE, MPI_COMM_WORLD, &request_);
+    pending_ = true;
   }
-  bool pending() const { return request_ != MPI_REQUEST_NULL; }
+  // Started and not finished (MPI_Test may have completed the request: finish() still has to run).
+  bool pending() const { return pending_; }
+  void progress() {
+    int done = 0;
+    if (request_ != MPI_REQUEST_NULL) MPI_Test(&request_, &done, MPI_STATUS_IGNORE);
+  }
   // Waits (MPI_Wait); the seconds waited are added to `waited`. The elements from rank r lie at
   // [recv_begin(r), recv_begin(r + 1)) of the result.
   const std::vector<T>& finish(double& waited) {
     const double t0 = MPI_Wtime();
     MPI_Wait(&request_, MPI_STATUS_IGNORE);
     waited += MPI_Wtime() - t0;
+    pending_ = false;
     return rbuf_;
   }
 
@@ -113,6 +122,7 @@ class KnownCountsAllToAll {
   std::vector<int> scount_, sdispl_, rcount_, rdispl_;
   std::vector<T> sbuf_, rbuf_;
   MPI_Request request_ = MPI_REQUEST_NULL;
+  bool pending_ = false;
 };
 
 // Every rank's `mine`, concatenated in rank order, on every rank (all) or on rank 0 (root only;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <type_traits>
 
@@ -152,10 +153,14 @@ class DistributedBackend final : public Backend {
     ExchangeStats s = stats_;
     s.used = true;
     MPI_Allreduce(&stats_.migrated, &s.migrated, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
-    s.refreshes = refreshes_;
-    s.overlapped_refreshes = overlapped_;
-    MPI_Allreduce(&refresh_wait_, &s.refresh_wait, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    s.refresh_wait /= ranks_;
+    s.refreshes = refreshes_[0] + refreshes_[1];
+    s.refreshes_before_interaction = refreshes_[1];
+    s.deferred_refreshes = deferred_;
+    double waits[3] = {refresh_wait_[0], refresh_wait_[1], reduction_wait_}, sums[3];
+    MPI_Allreduce(waits, sums, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    s.other_refresh_wait = sums[0] / ranks_;
+    s.refresh_before_interaction_wait = sums[1] / ranks_;
+    s.reduction_wait = sums[2] / ranks_;
     uint64_t interior[2] = {};
     MPI_Allreduce(interior_particles_, interior, 2, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
     s.interior_share = interior[1] ? double(interior[0]) / double(interior[1]) : 0;
@@ -164,9 +169,10 @@ class DistributedBackend final : public Backend {
 
   void refresh_neighbours() override {
     check_drift();
-    begin_refresh();
     // The CPU sorts again (it needs the halo's positions), the GPU keeps the predictor's cells.
-    if (!overlap_ || inner_->refresh_neighbours_reads_halo()) finish_refresh();
+    const bool deferrable = !inner_->refresh_neighbours_reads_halo();
+    begin_refresh(deferrable);
+    if (!overlap_ || !deferrable) finish_refresh();
     inner_->refresh_neighbours();
     map_ids();
   }
@@ -175,25 +181,27 @@ class DistributedBackend final : public Backend {
     finish_refresh();  // the ghost nodes read the halo
     inner_->boundary_correction(stage, motions, motion_count);
     if (!wall_corrects(setup_.physics.bound, stage)) return;
-    begin_refresh();  // corrected density, BoundMode, t_b
+    begin_refresh(true);  // corrected density, BoundMode, t_b
     if (!overlap_) finish_refresh();
   }
 
   InteractionResult interact() override {
     InteractionResult r;
     if (refresh_.pending()) {  // the interior particles first, while the halo travels
-      interior_particles_[0] += inner_->interact_interior(interior_band());
+      interior_particles_[0] += inner_->interact_interior(interior_band(), progress_);
       interior_particles_[1] += inner_->size();
       finish_refresh();
       r = inner_->interact_rest();
-      ++overlapped_;
+      ++deferred_;
     } else {
       r = inner_->interact();
     }
     double mx[3] = {r.reductions.max_ace, r.reductions.max_vel, r.reductions.max_visc}, gmx[3];
     unsigned long long flagged = r.flagged + pending_.size(), gflagged = 0;
+    const double t0 = now();  // where the ranks' imbalance in the interaction shows
     MPI_Allreduce(mx, gmx, 3, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     MPI_Allreduce(&flagged, &gflagged, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+    reduction_wait_ += now() - t0;
     r.reductions = {gmx[0], gmx[1], gmx[2]};
     r.flagged = gflagged;
     return r;
@@ -396,7 +404,8 @@ class DistributedBackend final : public Backend {
   // copies take their owners' state. begin_refresh() makes one bulk read of every state sent and
   // posts the exchange; finish_refresh() waits for it and makes one bulk write of every state
   // received, with the ids' indices as they are then (a sort may come in between).
-  void begin_refresh() {
+  // before_interaction: no pass but the interaction reads the halo before it (so it may be deferred).
+  void begin_refresh(bool before_interaction) {
     const double t0 = now();
     index_.clear();
     for (int q = 0; q < ranks_; ++q)
@@ -423,14 +432,15 @@ class DistributedBackend final : public Backend {
         }
       }
     refresh_.start();
-    ++refreshes_;
+    refresh_before_interaction_ = before_interaction;
+    ++refreshes_[before_interaction];
     exchange_time_ += now() - t0;
   }
 
   void finish_refresh() {
     if (!refresh_.pending()) return;
     const double t0 = now();
-    const std::vector<HaloState>& got = refresh_.finish(refresh_wait_);
+    const std::vector<HaloState>& got = refresh_.finish(refresh_wait_[refresh_before_interaction_]);
     index_.clear();
     states_.clear();
     for (int q = 0; q < ranks_; ++q) {
@@ -496,9 +506,13 @@ class DistributedBackend final : public Backend {
   double exchange_time_ = 0;
   const bool overlap_;  // the refreshes before an interaction overlap it (solve --mpi-no-overlap: not)
   KnownCountsAllToAll<HaloState> refresh_;
-  uint64_t refreshes_ = 0, overlapped_ = 0;
-  uint64_t interior_particles_[2] = {};  // over the overlapped interactions: computed in the interior, owned
-  double refresh_wait_ = 0;  // this rank's seconds in the refresh's MPI_Wait
+  const std::function<void()> progress_ = [this] { refresh_.progress(); };
+  // [1]: the refreshes before an interaction (begin_refresh), [0]: the others; deferred_: into interact().
+  uint64_t refreshes_[2] = {}, deferred_ = 0;
+  bool refresh_before_interaction_ = false;  // of the refresh in flight
+  uint64_t interior_particles_[2] = {};  // over the split interactions: computed in the interior, owned
+  double refresh_wait_[2] = {};  // this rank's seconds in the refreshes' MPI_Wait, as refreshes_
+  double reduction_wait_ = 0;    // and in interact()'s reductions
 };
 
 }  // namespace

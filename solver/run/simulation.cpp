@@ -573,10 +573,12 @@ RunSummary Run::summary(uint64_t step0) const {
                   (unsigned long long)ex.incremental, (unsigned long long)ex.full, (unsigned long long)ex.rebalancing,
                   (unsigned long long)ex.migrated);
     if (ex.used)
-      std::printf("solve: halo refreshes: %llu, %llu overlapped with the interior interaction (%.1f %% of the owned "
-                  "particles); %.4f s waiting for them (mean over the ranks)\n",
-                  (unsigned long long)ex.refreshes, (unsigned long long)ex.overlapped_refreshes,
-                  100 * ex.interior_share, ex.refresh_wait);
+      std::printf("solve: halo refreshes: %llu a rank, %llu before an interaction, %llu deferred into it (%.1f %% of "
+                  "the owned particles computed meanwhile); waits (means over the ranks): %.4f s for those before an "
+                  "interaction, %.4f s for the others, %.4f s in the interaction's reductions\n",
+                  (unsigned long long)ex.refreshes, (unsigned long long)ex.refreshes_before_interaction,
+                  (unsigned long long)ex.deferred_refreshes, 100 * ex.interior_share,
+                  ex.refresh_before_interaction_wait, ex.other_refresh_wait, ex.reduction_wait);
     if (have_boundmode) print_boundmode_summary(last, bm_sum_, bm_steps_);
   }
   if (dt_at_min_)

@@ -32,6 +32,8 @@ if(SPH_HAVE_MPI)
   sph_add_mpi_runs(test_mpi_runs test_mpi_runs.cpp "mpi")
   # The in-place exchange against the full one, its counts, the ids over a long run.
   sph_add_mpi_runs(test_mpi_exchange test_mpi_exchange.cpp "mpi")
+  # The halo refresh deferred into the interaction: bitwise the blocking one, which refreshes are deferred.
+  sph_add_mpi_runs(test_mpi_overlap test_mpi_overlap.cpp "mpi")
   # The GPU backend on several ranks (2 ranks may share one card); skipped without a GPU.
   sph_add_mpi_runs(test_mpi_gpu_runs test_mpi_gpu_runs.cpp "mpi;gpu")
 endif()

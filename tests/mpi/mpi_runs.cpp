@@ -59,12 +59,26 @@ std::string work(const std::string& name) {
   return dir.string();
 }
 
-ParticleFile last_part(const std::string& out) {
+std::string last_part_path(const std::string& out) {
   std::string last;
   for (const auto& e : fs::directory_iterator(out))
     if (e.path().filename().string().rfind("Part_", 0) == 0) last = std::max(last, e.path().string());
   if (last.empty()) ADD_FAILURE() << out << ": no snapshot";
+  return last;
+}
+
+ParticleFile last_part(const std::string& out) {
+  const std::string last = last_part_path(out);
   return last.empty() ? ParticleFile{} : read_particle_file(last);
+}
+
+std::string summary_line(const std::string& out, const std::string& prefix) {
+  std::ifstream log(out + ".log");
+  std::string found;
+  for (std::string line; std::getline(log, line);)
+    if (const size_t at = line.find(prefix); at != std::string::npos) found = line.substr(at);
+  if (found.empty()) ADD_FAILURE() << out << ".log: no line '" << prefix << "...'";
+  return found;
 }
 
 int solve(const std::string& case_path, const std::string& out, int ranks, const std::string& extra,

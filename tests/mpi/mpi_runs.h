@@ -53,8 +53,12 @@ Difference compare(const ParticleArrays& a, const ParticleArrays& b);
 void expect_within_order(const Difference& d, const Difference& order, double dp, const std::string& what);
 // A fresh work directory under the build's tests/mpi/work.
 std::string work(const std::string& name);
-// The last snapshot of OUTDIR.
+// The last snapshot of OUTDIR: its path (a test failure and "" where there is none) and its content.
+std::string last_part_path(const std::string& out);
 ParticleFile last_part(const std::string& out);
+// The last line of OUT.log (a run without --quiet) that holds `prefix`, from the prefix on; a test
+// failure and "" where none does.
+std::string summary_line(const std::string& out, const std::string& prefix);
 // solve on `ranks` ranks (1: without mpirun), `steps` steps, with `device` (kCpuRun, kGpuRun) and
 // `extra`, --quiet unless `quiet` is false (the summary lines); returns its exit status. Its output
 // goes to OUT.log.

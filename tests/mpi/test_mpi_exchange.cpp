@@ -11,7 +11,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <string>
@@ -33,16 +32,12 @@ struct Exchanges {
 
 // The summary line of OUT.log (a run without --quiet).
 Exchanges exchanges_of(const std::string& out) {
-  std::ifstream log(out + ".log");
+  const std::string line = summary_line(out, "solve: exchanges: ");
   Exchanges e;
-  for (std::string line; std::getline(log, line);) {
-    const size_t at = line.find("solve: exchanges: ");
-    if (at == std::string::npos) continue;
-    e.found = std::sscanf(line.c_str() + at, "solve: exchanges: %llu incremental, %llu full (%llu rebalancing); %llu "
-                                             "particles migrated",
-                          &e.incremental, &e.full, &e.rebalancing, &e.migrated) == 4;
-  }
-  if (!e.found) ADD_FAILURE() << out << ".log: no line 'solve: exchanges: ...'";
+  e.found = std::sscanf(line.c_str(), "solve: exchanges: %llu incremental, %llu full (%llu rebalancing); %llu "
+                                      "particles migrated",
+                        &e.incremental, &e.full, &e.rebalancing, &e.migrated) == 4;
+  if (!e.found) ADD_FAILURE() << out << ".log: cannot read '" << line << "'";
   return e;
 }
 

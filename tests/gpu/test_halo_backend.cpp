@@ -67,10 +67,10 @@ class HaloBackends : public ::testing::TestWithParam<DeviceKind> {
     b_->upload_with_halo(s_.p, s_.owned);
     for (size_t k = s_.owned; k < s_.p.size(); ++k) halo_ids_.insert(s_.p.id[k]);
   }
-  // The backend's current indices of the halo copies, and their ids in the same order.
-  std::vector<uint32_t> halo_indices(std::vector<uint32_t>* ids = nullptr) {
+  // The backend's (b_'s unless given) current indices of the halo copies, and their ids in the same order.
+  std::vector<uint32_t> halo_indices(std::vector<uint32_t>* ids = nullptr, HaloBackend* b = nullptr) {
     std::vector<uint32_t> index;
-    const std::vector<uint32_t>& cur = b_->current_ids();
+    const std::vector<uint32_t>& cur = (b ? b : b_.get())->current_ids();
     for (size_t i = 0; i < cur.size(); ++i)
       if (halo_ids_.count(cur[i])) {
         index.push_back(uint32_t(i));
@@ -186,6 +186,79 @@ TEST_P(HaloBackends, StatesTravelByIndex) {
   EXPECT_TRUE(out.empty());
   EXPECT_EQ(b_->size(), s_.owned);
   EXPECT_EQ(b_->current_ids().size(), s_.p.size() - 1);
+}
+
+// The interaction split around a halo refresh (HaloBackend::interact_interior, interact_rest;
+// docs/DESIGN.md section 7.8): the interior part computes the owned particles farther than 2h
+// from the cut, which no halo copy (x >= cut) can reach, with the copies' states stale; the refresh
+// then writes new ones (densities 0.5 % up, velocities changed) and the rest part computes the
+// others. Against the refresh written before one interact(), the reductions, the flagged count and
+// the state after a predictor step (which reads every owned particle's acceleration and density
+// rate) must be bitwise equal; the CPU splits (the interior's count brute-forced from the case,
+// progress called meanwhile), the CUDA backend takes the default (nothing in the interior part).
+// A band reaching the copies (hi = cut) must not be equal: the stale states then show.
+TEST_P(HaloBackends, SplitInteractionIsTheWholePass) {
+  const double support = 2.0 * double(float(s_.bc.cd.constants.h));
+  std::vector<uint32_t> ids;
+  b_->build_neighbours();
+  const std::vector<uint32_t> index = halo_indices(&ids);
+  std::vector<HaloState> refreshed;
+  b_->halo_states(index, refreshed);
+  for (size_t k = 0; k < refreshed.size(); ++k) {
+    refreshed[k].rho *= 1.005f;
+    refreshed[k].vel = refreshed[k].vel + Vec3f(0.f, 0.f, -0.05f * float(k % 5));
+  }
+  b_->set_halo_states(index, refreshed);
+  const InteractionResult whole = b_->interact();
+  b_->symplectic_predictor(kDt, nullptr, 0);
+  ParticleArrays want;
+  b_->download(want);
+
+  const auto split = [&](double hi, size_t& computed, int& progress_calls) {
+    std::unique_ptr<HaloBackend> b = make_halo_backend(GetParam());
+    b->setup(backend_setup_for(s_.bc.cd, NeighbourListMode::Off));
+    b->upload_with_halo(s_.p, s_.owned);
+    b->build_neighbours();
+    progress_calls = 0;
+    computed = b->interact_interior({0, -std::numeric_limits<double>::infinity(), hi}, [&] { ++progress_calls; });
+    std::vector<uint32_t> order;
+    const std::vector<uint32_t> at = halo_indices(&order, b.get());
+    EXPECT_EQ(order, ids);  // the same sort of the same particles: `refreshed` is in this order too
+    b->set_halo_states(at, refreshed);
+    const InteractionResult r = b->interact_rest();
+    b->symplectic_predictor(kDt, nullptr, 0);
+    ParticleArrays got;
+    b->download(got);
+    return std::pair{r, got};
+  };
+  size_t computed = 0;
+  int progress_calls = 0;
+  const auto [r, got] = split(s_.cut - support, computed, progress_calls);
+  EXPECT_EQ(r.reductions.max_ace, whole.reductions.max_ace);
+  EXPECT_EQ(r.reductions.max_vel, whole.reductions.max_vel);
+  EXPECT_EQ(r.reductions.max_visc, whole.reductions.max_visc);
+  EXPECT_EQ(r.flagged, whole.flagged);
+  ASSERT_EQ(got.size(), want.size());
+  ASSERT_EQ(got.id, want.id);
+  EXPECT_EQ(got.pos, want.pos);
+  EXPECT_EQ(got.vel, want.vel);
+  EXPECT_EQ(got.rho, want.rho);
+
+  size_t interior = 0;
+  for (size_t k = 0; k < s_.owned; ++k) interior += s_.p.pos[k].x < s_.cut - support;
+  ASSERT_GT(interior, 0u);
+  ASSERT_LT(interior, s_.owned);
+  if (GetParam() == DeviceKind::Cpu) {
+    EXPECT_EQ(computed, interior);
+    EXPECT_GT(progress_calls, 0);
+  } else {
+    EXPECT_EQ(computed, 0u);
+  }
+
+  if (GetParam() == DeviceKind::Cpu) {
+    const auto [r_wide, got_wide] = split(s_.cut, computed, progress_calls);
+    EXPECT_NE(got_wide.vel, want.vel) << "a band reaching the halo copies read no stale state";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, HaloBackends, ::testing::Values(DeviceKind::Cpu, DeviceKind::Gpu),

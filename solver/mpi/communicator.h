@@ -84,26 +84,21 @@ class KnownCountsAllToAll {
 
   void start() {
     if (pending()) fail("KnownCountsAllToAll::start: the previous exchange was not finished");
-    requests_.clear();
-    char* rb = reinterpret_cast<char*>(rbuf_.data());
-    char* sb = reinterpret_cast<char*>(sbuf_.data());
-    for (size_t r = 0; r < rcount_.size(); ++r)
-      if (rcount_[r]) MPI_Irecv(rb + rdispl_[r], rcount_[r], MPI_BYTE, int(r), kTag, MPI_COMM_WORLD, &add_request());
-    for (size_t r = 0; r < scount_.size(); ++r)
-      if (scount_[r]) MPI_Isend(sb + sdispl_[r], scount_[r], MPI_BYTE, int(r), kTag, MPI_COMM_WORLD, &add_request());
+    MPI_Ialltoallv(sbuf_.data(), scount_.data(), sdispl_.data(), MPI_BYTE, rbuf_.data(), rcount_.data(),
+                   rdispl_.data(), MPI_BYTE, MPI_COMM_WORLD, &request_);
     pending_ = true;
   }
   // Started and not finished (MPI_Test may have completed the request: finish() still has to run).
   bool pending() const { return pending_; }
   void progress() {
     int done = 0;
-    MPI_Testall(int(requests_.size()), requests_.data(), &done, MPI_STATUSES_IGNORE);
+    if (request_ != MPI_REQUEST_NULL) MPI_Test(&request_, &done, MPI_STATUS_IGNORE);
   }
   // Waits (MPI_Wait); the seconds waited are added to `waited`. The elements from rank r lie at
   // [recv_begin(r), recv_begin(r + 1)) of the result.
   const std::vector<T>& finish(double& waited) {
     const double t0 = MPI_Wtime();
-    MPI_Waitall(int(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
+    MPI_Wait(&request_, MPI_STATUS_IGNORE);
     waited += MPI_Wtime() - t0;
     pending_ = false;
     return rbuf_;
@@ -126,9 +121,7 @@ class KnownCountsAllToAll {
 
   std::vector<int> scount_, sdispl_, rcount_, rdispl_;
   std::vector<T> sbuf_, rbuf_;
-  static constexpr int kTag = 27;
-  MPI_Request& add_request() { return requests_.emplace_back(MPI_REQUEST_NULL); }
-  std::vector<MPI_Request> requests_;
+  MPI_Request request_ = MPI_REQUEST_NULL;
   bool pending_ = false;
 };
 

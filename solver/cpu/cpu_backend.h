@@ -67,7 +67,8 @@ class CpuBackend final : public HaloBackend {
   void remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
                          const ParticleArrays& halo) override;
   // refresh_neighbours_reads_halo(): the default (true), since the cell list is built again.
-  size_t interact_interior(const SlabInterior& band, const std::function<void()>& progress) override;  // cpu_interaction.cpp
+  // The split interaction (cpu_interaction.cpp).
+  size_t interact_interior(const SlabInterior& band, const std::function<void()>& progress) override;
   InteractionResult interact_rest() override;
 
  private:
@@ -76,7 +77,8 @@ class CpuBackend final : public HaloBackend {
   enum class InteractionPart { All, Interior, Rest };
   // computed: how many particles' pair sums the pass computed; progress (Interior only): called
   // between its blocks of particles.
-  InteractionResult run_interaction(InteractionPart part, size_t& computed, const std::function<void()>* progress = nullptr);
+  InteractionResult run_interaction(InteractionPart part, size_t& computed,
+                                    const std::function<void()>* progress = nullptr);
   template <class O>
   InteractionResult interact_impl(InteractionPart part, size_t& computed, const std::function<void()>* progress);
   bool in_interior(size_t i) const;

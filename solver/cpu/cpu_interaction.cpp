@@ -1,6 +1,7 @@
 // The CPU interaction pass: gather over the cell list, one OpenMP thread per block of
 // particles, pair terms from solver/physics/pair_terms.h. Instantiated for the fixed
-// variants of solver/physics/variants.h and the generic path.
+// variants of solver/physics/variants.h and the generic path. On several MPI ranks it may run in
+// two parts around a halo refresh in flight (HaloBackend::interact_interior, interact_rest).
 #include <omp.h>
 
 #include <algorithm>

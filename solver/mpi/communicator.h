@@ -72,14 +72,14 @@ std::vector<std::vector<T>> all_to_all(const std::vector<std::vector<T>>& send) 
 template <class T>
 class KnownCountsAllToAll {
  public:
-  // The elements for rank r go to send_buffer()[send_begin(r), send_begin(r + 1)).
+  // send[r] elements for rank r, recv[r] from it. send_buffer() then holds room for them, rank
+  // after rank, to fill before start().
   void set_counts(const std::vector<size_t>& send, const std::vector<size_t>& recv) {
     if (pending()) fail("KnownCountsAllToAll::set_counts: an exchange is in flight");
     layout(send, scount_, sdispl_, sbuf_);
     layout(recv, rcount_, rdispl_, rbuf_);
   }
   std::vector<T>& send_buffer() { return sbuf_; }
-  size_t send_begin(int r) const { return size_t(sdispl_[size_t(r)]) / sizeof(T); }
   size_t recv_begin(int r) const { return size_t(rdispl_[size_t(r)]) / sizeof(T); }
 
   void start() {

@@ -34,7 +34,8 @@ Refreshes refreshes_of(const std::string& out) {
   Refreshes r;
   const int read = std::sscanf(line.c_str(),
                                "solve: halo refreshes: %llu a rank, %llu before an interaction, %llu deferred into it "
-                               "(%lf %% of the owned particles computed meanwhile); waits (means over the ranks): %lf s",
+                               "(%lf %% of the owned particles computed meanwhile); waits (means over the ranks): "
+                               "%lf s",
                                &r.refreshes, &r.before_interaction, &r.deferred, &r.interior_percent, &r.wait);
   if (read != 5) ADD_FAILURE() << out << ".log: cannot read '" << line << "'";
   return r;

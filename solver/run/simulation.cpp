@@ -175,6 +175,7 @@ void check_probe_options(const RunOptions& opt) {
     fail("--probe: not supported on several MPI ranks yet (", mpi::world_size(), " ranks); run on one rank");
   if (mpi::world_size() == 1 && !opt.slab_cuts.empty()) fail("--slab-cuts: only for a run on several MPI ranks");
   if (mpi::world_size() == 1 && opt.mpi_full_exchange) fail("--mpi-full-exchange: only for a run on several MPI ranks");
+  if (mpi::world_size() == 1 && opt.mpi_no_overlap) fail("--mpi-no-overlap: only for a run on several MPI ranks");
 }
 
 // ---- Set up.
@@ -275,7 +276,7 @@ std::unique_ptr<Backend> set_up_backend(const RunOptions& opt, const CaseDescrip
   std::unique_ptr<Backend> b;
   if (mpi::world_size() > 1) {
 #if defined(SPH_HAVE_MPI)
-    b = mpi::make_distributed_backend(opt.slab_cuts, kind, opt.rank_lines, opt.mpi_full_exchange);
+    b = mpi::make_distributed_backend(opt.slab_cuts, kind, opt.rank_lines, opt.mpi_full_exchange, !opt.mpi_no_overlap);
 #endif
   } else {
     b = make_backend(kind);
@@ -571,6 +572,13 @@ RunSummary Run::summary(uint64_t step0) const {
       std::printf("solve: exchanges: %llu incremental, %llu full (%llu rebalancing); %llu particles migrated\n",
                   (unsigned long long)ex.incremental, (unsigned long long)ex.full, (unsigned long long)ex.rebalancing,
                   (unsigned long long)ex.migrated);
+    if (ex.used)
+      std::printf("solve: halo refreshes: %llu a rank, %llu before an interaction, %llu deferred into it (%.1f %% of "
+                  "the owned particles computed meanwhile); waits (means over the ranks): %.4f s for those before an "
+                  "interaction, %.4f s for the others, %.4f s in the interaction's reductions\n",
+                  (unsigned long long)ex.refreshes, (unsigned long long)ex.refreshes_before_interaction,
+                  (unsigned long long)ex.deferred_refreshes, 100 * ex.interior_share,
+                  ex.refresh_before_interaction_wait, ex.other_refresh_wait, ex.reduction_wait);
     if (have_boundmode) print_boundmode_summary(last, bm_sum_, bm_steps_);
   }
   if (dt_at_min_)

@@ -59,12 +59,26 @@ std::string work(const std::string& name) {
   return dir.string();
 }
 
-ParticleFile last_part(const std::string& out) {
+std::string last_part_path(const std::string& out) {
   std::string last;
   for (const auto& e : fs::directory_iterator(out))
     if (e.path().filename().string().rfind("Part_", 0) == 0) last = std::max(last, e.path().string());
   if (last.empty()) ADD_FAILURE() << out << ": no snapshot";
+  return last;
+}
+
+ParticleFile last_part(const std::string& out) {
+  const std::string last = last_part_path(out);
   return last.empty() ? ParticleFile{} : read_particle_file(last);
+}
+
+std::string summary_line(const std::string& out, const std::string& prefix) {
+  std::ifstream log(out + ".log");
+  std::string found;
+  for (std::string line; std::getline(log, line);)
+    if (const size_t at = line.find(prefix); at != std::string::npos) found = line.substr(at);
+  if (found.empty()) ADD_FAILURE() << out << ".log: no line '" << prefix << "...'";
+  return found;
 }
 
 int solve(const std::string& case_path, const std::string& out, int ranks, const std::string& extra,
@@ -78,27 +92,12 @@ int solve(const std::string& case_path, const std::string& out, int ranks, const
 
 
 std::string make_case(const std::string& dir, bench::TankCaseSpec s, const CaseOptions& o, bool reversed) {
-  const bool mdbc = o.mdbc;
   bench::TankCase c = bench::build_tank_case(s);
   if (o.verlet) c.cd.parameters.step_algorithm = StepAlgorithm::Verlet;
   c.cd.parameters.shifting = o.shifting;
   if (o.rhop_out_min > 0) c.cd.parameters.rhop_out_min = o.rhop_out_min;
   ParticleArrays& p = c.particles;
-  if (mdbc) {
-    const double support = 2 * c.cd.constants.h;
-    p.normal.assign(p.size(), Vec3f{});
-    for (size_t i = 0; i < p.size(); ++i) {
-      if (p.type[i] == uint8_t(ParticleType::Fluid)) continue;
-      const Vec3d& x = p.pos[i];
-      const Vec3d in{std::clamp(x.x, 0.0, s.length), s.dim == 3 ? std::clamp(x.y, 0.0, s.width) : x.y,
-                     std::max(x.z, 0.0)};
-      const Vec3d n = in - x;
-      if (norm(n) <= support) p.normal[i] = Vec3f(n);
-    }
-    c.cd.has_normals = true;
-    c.cd.parameters.boundary = BoundaryMethod::MDBC;
-    c.cd.parameters.slip_mode = SlipMode::NoSlip;
-  }
+  if (o.mdbc) bench::use_new_mdbc(c, s);
   if (reversed) {
     const mpi::RecordLayout layout = mpi::layout_of(p);
     ParticleArrays r = mpi::empty_arrays(layout, p.size());
@@ -182,16 +181,12 @@ const std::string& mpi_launch_failure() {
 }
 
 Exchanges exchanges_of(const std::string& out) {
-  std::ifstream log(out + ".log");
+  const std::string line = summary_line(out, "solve: exchanges: ");
   Exchanges e;
-  for (std::string line; std::getline(log, line);) {
-    const size_t at = line.find("solve: exchanges: ");
-    if (at == std::string::npos) continue;
-    e.found = std::sscanf(line.c_str() + at, "solve: exchanges: %llu incremental, %llu full (%llu rebalancing); %llu "
-                                             "particles migrated",
-                          &e.incremental, &e.full, &e.rebalancing, &e.migrated) == 4;
-  }
-  if (!e.found) ADD_FAILURE() << out << ".log: no line 'solve: exchanges: ...'";
+  e.found = std::sscanf(line.c_str(), "solve: exchanges: %llu incremental, %llu full (%llu rebalancing); %llu "
+                                      "particles migrated",
+                        &e.incremental, &e.full, &e.rebalancing, &e.migrated) == 4;
+  if (!e.found) ADD_FAILURE() << out << ".log: cannot read '" << line << "'";
   return e;
 }
 

@@ -102,6 +102,11 @@ class DistributedBackend final : public Backend {
     axis_ = slab_axis(lo, hi, ph.dim, ph.periodic_x, ph.periodic_y);
     if (axis_ < 0)
       fail("several MPI ranks: the case is periodic along every axis the slabs could cut; run on one rank");
+    // Across the seam a neighbour lies one increment away along the slab axis, where the halo,
+    // chosen by the distance along that axis, does not look.
+    if (ph.periodic_incs.axis >= 0 && axis_value(ph.periodic_incs.inc, axis_) != 0)
+      fail("several MPI ranks: not supported yet: a periodic increment (", "XYZ"[ph.periodic_incs.axis],
+           "PeriodicInc", "XYZ"[axis_], ") along the slab axis ", "xyz"[axis_], "; run on one rank");
     margin_ = 0.5 * double(ph.h);
     halo_width_ = 2.0 * double(ph.h) + ghost + margin_;
     // A first share by index; the exchange sends each particle to its slab.

@@ -96,6 +96,7 @@ std::string make_case(const std::string& dir, bench::TankCaseSpec s, const CaseO
   if (o.verlet) c.cd.parameters.step_algorithm = StepAlgorithm::Verlet;
   c.cd.parameters.shifting = o.shifting;
   if (o.rhop_out_min > 0) c.cd.parameters.rhop_out_min = o.rhop_out_min;
+  c.cd.parameters.periodic_x_inc.z = o.periodic_x_inc_z;
   ParticleArrays& p = c.particles;
   if (o.mdbc) bench::use_new_mdbc(c, s);
   if (reversed) {

@@ -71,6 +71,7 @@ struct CaseOptions {
   bool verlet = false;   // StepAlgorithm 1
   int shifting = 0;      // Shifting
   double rhop_out_min = 0;  // > 0: RhopOutMin (kg/m^3)
+  double periodic_x_inc_z = 0;  // XPeriodicIncZ (m), with TankCaseSpec::periodic_x
 };
 
 // A box tank: still water (fluid_length = length) or a dam break. `reversed`: the particle file

@@ -119,12 +119,16 @@ TEST_F(MpiRanks, RefusesWhatIsNotSupported) {
   const std::string dir = work("refusals");
   const std::string plain = make_case(dir, tank2d(0.4), {}, false);
   const std::string shifted = make_case(dir + "/shift", tank2d(0.4), {.shifting = 3}, false);
+  bench::TankCaseSpec channel = tank2d(1.0);
+  channel.periodic_x = true;
+  const std::string incremented = make_case(dir + "/inc", channel, {.periodic_x_inc_z = 0.02}, false);
   const struct {
     std::string case_path, extra, message;
   } refused[] = {
       {plain, "--probe 0.5,0,0.2", "--probe: not supported on several MPI ranks yet"},
       {plain, "--slab-cuts 0.1,0.2", "--slab-cuts: expected 1 cuts for 2 ranks, got 2"},
       {shifted, "", "not supported yet: particle shifting (Shifting != 0)"},
+      {incremented, "", "not supported yet: a periodic increment (XPeriodicIncZ) along the slab axis z"},
   };
   int k = 0;
   for (const auto& r : refused) {

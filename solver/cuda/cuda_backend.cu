@@ -923,18 +923,9 @@ const std::vector<uint32_t>& CudaBackend::current_ids() {
   return host_ids_;
 }
 
-CudaBackend::HaloStaging CudaBackend::reserve_halo_staging(size_t count) {
+IndexedStaging<HaloState>::View CudaBackend::reserve_halo_staging(size_t count) {
   cuda_check(cudaEventSynchronize(halo_staged_), "halo staging");  // the last copies out of it are done
-  if (count > halo_capacity_) {
-    const size_t want = (count + count / 4 + 3) / 4 * 4;  // room to grow; the states stay 8-byte aligned
-    const size_t bytes = want * (sizeof(uint32_t) + sizeof(HaloState));
-    halo_host_.allocate(bytes);
-    halo_dev_.allocate(bytes);
-    halo_capacity_ = want;
-  }
-  const size_t states_at = halo_capacity_ * sizeof(uint32_t);
-  return {halo_host_.as<uint32_t>(), reinterpret_cast<HaloState*>(halo_host_.data() + states_at),
-          halo_dev_.as<uint32_t>(), reinterpret_cast<HaloState*>(halo_dev_.data() + states_at)};
+  return halo_staging_.reserve(count);
 }
 
 void CudaBackend::halo_states(const std::vector<uint32_t>& index, std::vector<HaloState>& out) {
@@ -942,16 +933,16 @@ void CudaBackend::halo_states(const std::vector<uint32_t>& index, std::vector<Ha
   out.resize(count);
   if (count == 0) return;
   const auto t0 = std::chrono::steady_clock::now();
-  const HaloStaging st = reserve_halo_staging(count);
+  const auto st = reserve_halo_staging(count);
   std::memcpy(st.host_index, index.data(), count * sizeof(uint32_t));
   cuda_check(cudaMemcpyAsync(st.dev_index, st.host_index, count * sizeof(uint32_t), cudaMemcpyHostToDevice, stream_),
              "cudaMemcpyAsync");
-  launch_halo_gather(grid_, view(), st.dev_index, uint32_t(count), st.dev_states, stream_);
-  cuda_check(cudaMemcpyAsync(st.host_states, st.dev_states, count * sizeof(HaloState), cudaMemcpyDeviceToHost, stream_),
+  launch_halo_gather(grid_, view(), st.dev_index, uint32_t(count), st.dev_items, stream_);
+  cuda_check(cudaMemcpyAsync(st.host_items, st.dev_items, count * sizeof(HaloState), cudaMemcpyDeviceToHost, stream_),
              "cudaMemcpyAsync");
   cuda_check(cudaStreamSynchronize(stream_), "halo_states");
   cuda_check(cudaGetLastError(), "halo gather kernel");
-  std::memcpy(out.data(), st.host_states, count * sizeof(HaloState));
+  std::memcpy(out.data(), st.host_items, count * sizeof(HaloState));
   timings_.transfer += seconds_since(t0);
 }
 
@@ -961,17 +952,17 @@ void CudaBackend::set_halo_states(const std::vector<uint32_t>& index, const std:
   if (states.size() != count) fail("set_halo_states: ", count, " indices, ", states.size(), " states");
   flagged_at_tail_ = false;  // a copy may take its owner's exclusion flag
   const auto t0 = std::chrono::steady_clock::now();
-  const HaloStaging st = reserve_halo_staging(count);
+  const auto st = reserve_halo_staging(count);
   std::memcpy(st.host_index, index.data(), count * sizeof(uint32_t));
-  std::memcpy(st.host_states, states.data(), count * sizeof(HaloState));
+  std::memcpy(st.host_items, states.data(), count * sizeof(HaloState));
   cuda_check(cudaMemcpyAsync(st.dev_index, st.host_index, count * sizeof(uint32_t), cudaMemcpyHostToDevice, stream_),
              "cudaMemcpyAsync");
-  cuda_check(cudaMemcpyAsync(st.dev_states, st.host_states, count * sizeof(HaloState), cudaMemcpyHostToDevice, stream_),
+  cuda_check(cudaMemcpyAsync(st.dev_items, st.host_items, count * sizeof(HaloState), cudaMemcpyHostToDevice, stream_),
              "cudaMemcpyAsync");
   // The staging may be written again once these copies are done; the passes queued after them
   // need no sync.
   cuda_check(cudaEventRecord(halo_staged_, stream_), "cudaEventRecord");
-  launch_halo_scatter(grid_, view(), setup_.physics.mass_bound, st.dev_index, st.dev_states, uint32_t(count), stream_);
+  launch_halo_scatter(grid_, view(), setup_.physics.mass_bound, st.dev_index, st.dev_items, uint32_t(count), stream_);
   timings_.transfer += seconds_since(t0);
 }
 
@@ -1044,9 +1035,9 @@ size_t CudaBackend::device_bytes() const {
   size_t b = 0;
   for (const DeviceBlock* d : {&id_, &mk_, &type_, &excl_, &pos_, &velrho_, &pos_pre_, &velrho_pre_, &acedrho_,
                                &normal_, &tau_, &order_, &sort_temp_, &cell_start_, &cell_has_fluid_, &motion_of_mk_, &scalars_, &health_,
-                               &boundmode_, &vel_visc_, &mdbc_counts_, &bound_list_, &list_, &list_count_, &list_totals_, &halo_, &halo_dev_, &displacement_})
+                               &boundmode_, &vel_visc_, &mdbc_counts_, &bound_list_, &list_, &list_count_, &list_totals_, &halo_, &displacement_, &boundary_removed_})
     b += d->bytes();
-  return b + floating_.device_bytes();
+  return b + halo_staging_.device_bytes() + travel_staging_.device_bytes() + floating_.device_bytes();
 }
 
 }  // namespace sph

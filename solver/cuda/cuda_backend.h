@@ -113,24 +113,8 @@ class CudaBackend final : public HaloBackend {
   void check_upload_memory(const ParticleArrays& p, bool halo) const;
   // upload(): owned_count = p.size(); the particles after it are halo copies.
   void upload_particles(const ParticleArrays& p, size_t owned_count);
-  // The halo refresh's staging: room for `count` indices and states in page-locked and device
-  // memory, once the copies out of it are done.
-  struct HaloStaging {
-    uint32_t* host_index;
-    HaloState* host_states;
-    uint32_t* dev_index;
-    HaloState* dev_states;
-  };
-  HaloStaging reserve_halo_staging(size_t count);
-  // The in-place exchange's staging: `count` indices, then `count` travellers, in page-locked and
-  // device memory.
-  struct TravelStaging {
-    uint32_t* host_index;
-    TravellingParticle* host_particles;
-    uint32_t* dev_index;
-    TravellingParticle* dev_particles;
-  };
-  TravelStaging reserve_travel_staging(size_t count);
+  // The halo refresh's staging: room for `count` indices and states, once the copies out of it are done.
+  IndexedStaging<HaloState>::View reserve_halo_staging(size_t count);
   // Room for `count` particles in every per-particle array, the first n_ kept (cuda_backend_exchange.cu).
   void reserve_particles(size_t count);
   DeviceParticles view() const;
@@ -216,15 +200,14 @@ class CudaBackend final : public HaloBackend {
   // displacement's result.
   DeviceBlock halo_;
   uint32_t halo_count_ = 0;
-  PinnedBlock halo_host_;
-  DeviceBlock halo_dev_;
-  size_t halo_capacity_ = 0;                // entries halo_host_ and halo_dev_ have room for
-  cudaEvent_t halo_staged_ = nullptr;       // recorded behind the last copies out of halo_host_
+  IndexedStaging<HaloState> halo_staging_;
+  cudaEvent_t halo_staged_ = nullptr;  // recorded behind the last copies out of halo_staging_'s host side
   std::vector<uint32_t> host_ids_;
   DeviceBlock displacement_;
-  PinnedBlock travel_host_;
-  DeviceBlock travel_dev_, boundary_removed_;
-  size_t travel_capacity_ = 0;  // entries travel_host_ and travel_dev_ have room for
+  // The in-place exchange's staging (indices, then travellers; every use ends with a
+  // synchronisation) and its count of boundary particles removed.
+  IndexedStaging<TravellingParticle> travel_staging_;
+  DeviceBlock boundary_removed_;
   std::vector<double> host_coords_;
   std::vector<uint8_t> host_halo_flags_;
   unsigned long long* host_displacement_ = nullptr;  // pinned

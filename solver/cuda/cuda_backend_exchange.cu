@@ -11,20 +11,6 @@
 
 namespace sph {
 
-CudaBackend::TravelStaging CudaBackend::reserve_travel_staging(size_t count) {
-  // Every use of the staging ends with a synchronisation, so it is free here.
-  if (count > travel_capacity_) {
-    const size_t want = (count + count / 4 + 3) / 4 * 4;  // room to grow; the travellers stay 16-byte aligned
-    const size_t bytes = want * (sizeof(uint32_t) + sizeof(TravellingParticle));
-    travel_host_.allocate(bytes);
-    travel_dev_.allocate(bytes);
-    travel_capacity_ = want;
-  }
-  const size_t at = travel_capacity_ * sizeof(uint32_t);
-  return {travel_host_.as<uint32_t>(), reinterpret_cast<TravellingParticle*>(travel_host_.data() + at),
-          travel_dev_.as<uint32_t>(), reinterpret_cast<TravellingParticle*>(travel_dev_.data() + at)};
-}
-
 void CudaBackend::owned_coordinates(int axis, std::vector<uint32_t>& index, std::vector<double>& x) {
   index.clear();
   x.clear();
@@ -63,7 +49,7 @@ void CudaBackend::copy_particles(const std::vector<uint32_t>& index, ParticleArr
   if (count == 0) return;
   for (uint32_t i : index)
     if (i >= n_) fail("copy_particles: index ", i, " of ", n_, " particles");
-  const TravelStaging st = reserve_travel_staging(count);
+  const auto st = travel_staging_.reserve(count);
   std::memcpy(st.host_index, index.data(), count * sizeof(uint32_t));
   cuda_check(cudaMemcpyAsync(st.dev_index, st.host_index, count * sizeof(uint32_t), cudaMemcpyHostToDevice, stream_),
              "cudaMemcpyAsync");
@@ -74,14 +60,14 @@ void CudaBackend::copy_particles(const std::vector<uint32_t>& index, ParticleArr
     cuda_check(cudaMemsetAsync(slot_of, 0xff, size_t(n_) * sizeof(uint32_t), stream_), "cudaMemsetAsync");
     launch_bound_slots(bound_list_.as<uint32_t>(), bound_count_, slot_of, stream_);
   }
-  launch_travel_gather(grid_, view(), slot_of, st.dev_index, uint32_t(count), st.dev_particles, stream_);
-  cuda_check(cudaMemcpyAsync(st.host_particles, st.dev_particles, count * sizeof(TravellingParticle),
+  launch_travel_gather(grid_, view(), slot_of, st.dev_index, uint32_t(count), st.dev_items, stream_);
+  cuda_check(cudaMemcpyAsync(st.host_items, st.dev_items, count * sizeof(TravellingParticle),
                              cudaMemcpyDeviceToHost, stream_),
              "cudaMemcpyAsync");
   cuda_check(cudaStreamSynchronize(stream_), "copy_particles");
   cuda_check(cudaGetLastError(), "travel gather kernel");
   for (size_t k = 0; k < count; ++k) {
-    const TravellingParticle& t = st.host_particles[k];
+    const TravellingParticle& t = st.host_items[k];
     p.id[k] = t.id;
     p.pos[k] = t.pos;
     p.vel[k] = t.vel;
@@ -138,7 +124,7 @@ void CudaBackend::remove_and_append(const std::vector<uint32_t>& remove, const P
 
   // The stable partition (a 1-bit radix sort): the particles that stay first, in their order.
   const size_t arrivals = owned.size() + halo.size();
-  const TravelStaging st = reserve_travel_staging(std::max(remove.size(), arrivals));
+  const auto st = travel_staging_.reserve(std::max(remove.size(), arrivals));
   if (boundary_removed_.empty()) boundary_removed_.allocate(sizeof(uint32_t));
   cuda_check(cudaMemsetAsync(boundary_removed_.as<void>(), 0, sizeof(uint32_t), stream_), "cudaMemsetAsync");
   if (!remove.empty()) {
@@ -165,16 +151,16 @@ void CudaBackend::remove_and_append(const std::vector<uint32_t>& remove, const P
     halo_.allocate(capacity_);
     cuda_check(cudaMemsetAsync(halo_.as<void>(), 0, capacity_, stream_), "cudaMemsetAsync");
   }
-  for (size_t k = 0; k < owned.size(); ++k) st.host_particles[k] = traveller(owned, k);
-  for (size_t k = 0; k < halo.size(); ++k) st.host_particles[owned.size() + k] = traveller(halo, k);
+  for (size_t k = 0; k < owned.size(); ++k) st.host_items[k] = traveller(owned, k);
+  for (size_t k = 0; k < halo.size(); ++k) st.host_items[owned.size() + k] = traveller(halo, k);
   if (arrivals)
-    cuda_check(cudaMemcpyAsync(st.dev_particles, st.host_particles, arrivals * sizeof(TravellingParticle),
+    cuda_check(cudaMemcpyAsync(st.dev_items, st.host_items, arrivals * sizeof(TravellingParticle),
                                cudaMemcpyHostToDevice, stream_),
                "cudaMemcpyAsync");
   n_ = kept + uint32_t(arrivals);
   halo_count_ = uint32_t(halo.size());
   active_ = n_;
-  launch_travel_append(integration_args(), kept, st.dev_particles, uint32_t(arrivals), uint32_t(owned.size()), stream_);
+  launch_travel_append(integration_args(), kept, st.dev_items, uint32_t(arrivals), uint32_t(owned.size()), stream_);
   // The staging is written again by the next call, after this copy: wait for it here.
   cuda_check(cudaStreamSynchronize(stream_), "remove_and_append");
   cuda_check(cudaGetLastError(), "travel append kernel");

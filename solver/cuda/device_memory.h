@@ -5,6 +5,7 @@
 #include <cuda_runtime.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 
 namespace sph {
@@ -67,5 +68,37 @@ class MemoryBlock {
 
 using DeviceBlock = MemoryBlock<DeviceAllocator>;
 using PinnedBlock = MemoryBlock<PinnedAllocator>;
+
+// Room for `count` indices followed by `count` items of T, in page-locked and in device memory (the
+// same layout in both), kept over the steps and grown with a quarter of headroom when a larger
+// count comes: what a gather or scatter by index stages through.
+template <class T>
+class IndexedStaging {
+ public:
+  struct View {
+    uint32_t* host_index;
+    T* host_items;
+    uint32_t* dev_index;
+    T* dev_items;
+  };
+  View reserve(size_t count) {
+    if (count > capacity_) {
+      const size_t want = (count + count / 4 + 3) / 4 * 4;  // a multiple of 4 indices: the items 16-byte aligned
+      const size_t bytes = want * (sizeof(uint32_t) + sizeof(T));
+      host_.allocate(bytes);
+      dev_.allocate(bytes);
+      capacity_ = want;
+    }
+    const size_t items_at = capacity_ * sizeof(uint32_t);
+    return {host_.template as<uint32_t>(), reinterpret_cast<T*>(host_.data() + items_at), dev_.template as<uint32_t>(),
+            reinterpret_cast<T*>(dev_.data() + items_at)};
+  }
+  size_t device_bytes() const { return dev_.bytes(); }
+
+ private:
+  PinnedBlock host_;
+  DeviceBlock dev_;
+  size_t capacity_ = 0;
+};
 
 }  // namespace sph

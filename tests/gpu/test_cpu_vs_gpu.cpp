@@ -222,6 +222,8 @@ TEST(CpuVsGpu, DamBreak3DShiftingNoBound) {
 // option would fail.
 void expect_same_fields_with_option(const char* name, BuiltCase bc, const char* option,
                                     void (*turn_on)(Parameters&)) {
+  // The CPU's with-against-without runs only make the GPU comparison meaningful: none without a GPU.
+  if (!gpu_backend_available()) GTEST_SKIP() << "no CUDA device (or no CUDA backend in this build)";
   const BuiltCase plain = bc;
   turn_on(bc.cd.parameters);
   {

@@ -15,7 +15,8 @@ using namespace sph::gen::test;
 
 namespace {
 
-void check_wall(double deg, const std::string& vdp) {
+// `name`: the case's files, one per test (ctest runs the tests side by side).
+void check_wall(const std::string& name, double deg, const std::string& vdp) {
   const double dp = 0.01, th = deg * M_PI / 180;
   const Vec3d c{0.5, 0, 0.5}, t{std::cos(th), 0, std::sin(th)};
   const Vec3d a = c - t * 2.0, b = c + t * 2.0;
@@ -30,7 +31,7 @@ void check_wall(double deg, const std::string& vdp) {
                 "<point x=\"0\" y=\"0\" z=\"0\"/><size x=\"1\" y=\"0\" z=\"1\"/></fillbox>",
                 a.x, a.z, b.x, b.z, vdp.c_str(), seed.x, seed.z);
   auto r = generate_text(case_xml(dp, {0, 0, 0}, {1, 0, 1}, buf, "<parameter key=\"Boundary\" value=\"1\"/>"),
-                         "wall" + std::to_string(int(deg)));
+                         name);
   const auto& pa = r.g.file.particles;
   // The front of the wall: the drawn line moved to the layer nearest the fluid.
   double front = -1e9;
@@ -74,11 +75,11 @@ void check_wall(double deg, const std::string& vdp) {
 
 }  // namespace
 
-TEST(GencaseWatertight, Wall30DegWholeDpLayers) { check_wall(30, "0,-1"); }
-TEST(GencaseWatertight, Wall45DegWholeDpLayers) { check_wall(45, "0,-1"); }
-TEST(GencaseWatertight, Wall30DegHalfDpLayers) { check_wall(30, "0,-0.5,-1,-1.5"); }
-TEST(GencaseWatertight, Wall45DegHalfDpLayers) { check_wall(45, "0,-0.5,-1,-1.5"); }
+TEST(GencaseWatertight, Wall30DegWholeDpLayers) { check_wall("Wall30DegWholeDpLayers", 30, "0,-1"); }
+TEST(GencaseWatertight, Wall45DegWholeDpLayers) { check_wall("Wall45DegWholeDpLayers", 45, "0,-1"); }
+TEST(GencaseWatertight, Wall30DegHalfDpLayers) { check_wall("Wall30DegHalfDpLayers", 30, "0,-0.5,-1,-1.5"); }
+TEST(GencaseWatertight, Wall45DegHalfDpLayers) { check_wall("Wall45DegHalfDpLayers", 45, "0,-0.5,-1,-1.5"); }
 // A single layer is thickened on inclined faces: still no hole, diagonals included.
-TEST(GencaseWatertight, Wall30DegSingleLayer) { check_wall(30, "0"); }
-TEST(GencaseWatertight, Wall45DegSingleLayer) { check_wall(45, "0"); }
-TEST(GencaseWatertight, Wall60DegSingleLayerBehind) { check_wall(60, "-1"); }
+TEST(GencaseWatertight, Wall30DegSingleLayer) { check_wall("Wall30DegSingleLayer", 30, "0"); }
+TEST(GencaseWatertight, Wall45DegSingleLayer) { check_wall("Wall45DegSingleLayer", 45, "0"); }
+TEST(GencaseWatertight, Wall60DegSingleLayerBehind) { check_wall("Wall60DegSingleLayerBehind", 60, "-1"); }

@@ -3,8 +3,9 @@
 // defined), or when solve was not started by mpirun, this process is rank 0 of 1 and nothing
 // here calls MPI.
 #include <cstdlib>
-#include <cstring>
+#include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "common/error.h"
@@ -39,32 +40,50 @@ int node_local_rank();
 // go through host memory either way.
 std::string cuda_aware_mpi();
 
-// Sends send[r] to rank r and returns what each rank sent to this one (MPI_Alltoallv of bytes).
+// T as one MPI element of sizeof(T) bytes (committed at the first use, kept to the end), so that
+// counts and displacements count elements, not bytes: an exchange may carry 2^31 - 1 particles,
+// not 2 GiB (a snapshot of 30 million particles gathered to rank 0 is more than that).
+template <class T>
+MPI_Datatype element_type() {
+  static_assert(std::is_trivially_copyable_v<T>);
+  static const MPI_Datatype type = [] {
+    MPI_Datatype t;
+    MPI_Type_contiguous(int(sizeof(T)), MPI_BYTE, &t);
+    MPI_Type_commit(&t);
+    return t;
+  }();
+  return type;
+}
+// n as an MPI count or displacement; refuses, naming `what`, one beyond an int.
+inline int mpi_count(size_t n, const char* what) {
+  if (n > size_t(std::numeric_limits<int>::max()))
+    fail("several MPI ranks: ", what, " of ", n, " elements, more than an MPI count holds (2^31 - 1); use more ranks");
+  return int(n);
+}
+
+// Sends send[r] to rank r and returns what each rank sent to this one (MPI_Alltoallv).
 template <class T>
 std::vector<std::vector<T>> all_to_all(const std::vector<std::vector<T>>& send) {
   const int n = world_size();
   std::vector<int> scount(n), rcount(n), sdispl(n), rdispl(n);
-  for (int r = 0; r < n; ++r) scount[r] = int(send[r].size() * sizeof(T));
+  for (int r = 0; r < n; ++r) scount[r] = mpi_count(send[r].size(), "an exchange");
   MPI_Alltoall(scount.data(), 1, MPI_INT, rcount.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  int stotal = 0, rtotal = 0;
+  size_t stotal = 0, rtotal = 0;
   for (int r = 0; r < n; ++r) {
-    sdispl[r] = stotal, stotal += scount[r];
-    rdispl[r] = rtotal, rtotal += rcount[r];
+    sdispl[r] = mpi_count(stotal, "an exchange"), stotal += size_t(scount[r]);
+    rdispl[r] = mpi_count(rtotal, "an exchange"), rtotal += size_t(rcount[r]);
   }
-  std::vector<char> sbuf(static_cast<size_t>(stotal)), rbuf(static_cast<size_t>(rtotal));
-  for (int r = 0; r < n; ++r)
-    if (scount[r]) std::memcpy(sbuf.data() + sdispl[r], send[r].data(), size_t(scount[r]));
-  MPI_Alltoallv(sbuf.data(), scount.data(), sdispl.data(), MPI_BYTE, rbuf.data(), rcount.data(), rdispl.data(),
-                MPI_BYTE, MPI_COMM_WORLD);
+  std::vector<T> sbuf, rbuf(rtotal);
+  sbuf.reserve(stotal);
+  for (const std::vector<T>& part : send) sbuf.insert(sbuf.end(), part.begin(), part.end());
+  MPI_Alltoallv(sbuf.data(), scount.data(), sdispl.data(), element_type<T>(), rbuf.data(), rcount.data(),
+                rdispl.data(), element_type<T>(), MPI_COMM_WORLD);
   std::vector<std::vector<T>> recv(n);
-  for (int r = 0; r < n; ++r) {
-    recv[r].resize(size_t(rcount[r]) / sizeof(T));
-    if (rcount[r]) std::memcpy(recv[r].data(), rbuf.data() + rdispl[r], size_t(rcount[r]));
-  }
+  for (int r = 0; r < n; ++r) recv[r].assign(rbuf.begin() + rdispl[r], rbuf.begin() + rdispl[r] + rcount[r]);
   return recv;
 }
 
-// An MPI_Ialltoallv of T (as bytes) whose counts both sides know beforehand, so that no count
+// An MPI_Ialltoallv of T whose counts both sides know beforehand, so that no count
 // travels: the halo refresh, whose lists hold for the whole step (docs/DESIGN.md section 7.8).
 // start() posts it and returns; progress() lets MPI move it on (Open MPI advances a non-blocking
 // exchange only inside MPI calls: without them the data would travel only in finish()); finish()
@@ -80,12 +99,12 @@ class KnownCountsAllToAll {
     layout(recv, rcount_, rdispl_, rbuf_);
   }
   std::vector<T>& send_buffer() { return sbuf_; }
-  size_t recv_begin(int r) const { return size_t(rdispl_[size_t(r)]) / sizeof(T); }
+  size_t recv_begin(int r) const { return size_t(rdispl_[size_t(r)]); }
 
   void start() {
     if (pending()) fail("KnownCountsAllToAll::start: the previous exchange was not finished");
-    MPI_Ialltoallv(sbuf_.data(), scount_.data(), sdispl_.data(), MPI_BYTE, rbuf_.data(), rcount_.data(),
-                   rdispl_.data(), MPI_BYTE, MPI_COMM_WORLD, &request_);
+    MPI_Ialltoallv(sbuf_.data(), scount_.data(), sdispl_.data(), element_type<T>(), rbuf_.data(), rcount_.data(),
+                   rdispl_.data(), element_type<T>(), MPI_COMM_WORLD, &request_);
     pending_ = true;
   }
   // Started and not finished (MPI_Test may have completed the request: finish() still has to run).
@@ -105,17 +124,17 @@ class KnownCountsAllToAll {
   }
 
  private:
-  static void layout(const std::vector<size_t>& counts, std::vector<int>& bytes, std::vector<int>& displ,
+  static void layout(const std::vector<size_t>& counts, std::vector<int>& count, std::vector<int>& displ,
                      std::vector<T>& buf) {
-    bytes.resize(counts.size());
+    count.resize(counts.size());
     displ.resize(counts.size() + 1);
     size_t total = 0;
     for (size_t r = 0; r < counts.size(); ++r) {
-      displ[r] = int(total * sizeof(T));
-      bytes[r] = int(counts[r] * sizeof(T));
+      displ[r] = mpi_count(total, "a halo refresh");
+      count[r] = mpi_count(counts[r], "a halo refresh");
       total += counts[r];
     }
-    displ[counts.size()] = int(total * sizeof(T));
+    displ[counts.size()] = mpi_count(total, "a halo refresh");
     buf.resize(total);
   }
 
@@ -130,18 +149,20 @@ class KnownCountsAllToAll {
 template <class T>
 std::vector<T> gather(const std::vector<T>& mine, bool to_all) {
   const int n = world_size();
-  int bytes = int(mine.size() * sizeof(T));
+  int count = mpi_count(mine.size(), "a gather");
   std::vector<int> counts(n), displ(n);
-  if (to_all) MPI_Allgather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
-  else MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  int total = 0;
-  for (int r = 0; r < n; ++r) displ[r] = total, total += counts[r];
+  if (to_all) MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  else MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
   const bool receives = to_all || world_rank() == 0;
-  std::vector<T> out(receives ? size_t(total) / sizeof(T) : 0);
+  size_t total = 0;
+  if (receives)
+    for (int r = 0; r < n; ++r) displ[r] = mpi_count(total, "a gather"), total += size_t(counts[r]);
+  std::vector<T> out(total);
+  const MPI_Datatype type = element_type<T>();
   if (to_all)
-    MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, out.data(), counts.data(), displ.data(), MPI_BYTE, MPI_COMM_WORLD);
+    MPI_Allgatherv(mine.data(), count, type, out.data(), counts.data(), displ.data(), type, MPI_COMM_WORLD);
   else
-    MPI_Gatherv(mine.data(), bytes, MPI_BYTE, out.data(), counts.data(), displ.data(), MPI_BYTE, 0, MPI_COMM_WORLD);
+    MPI_Gatherv(mine.data(), count, type, out.data(), counts.data(), displ.data(), type, 0, MPI_COMM_WORLD);
   return out;
 }
 

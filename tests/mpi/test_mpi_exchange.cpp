@@ -12,11 +12,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
 
 #include "mpi_runs.h"
+#include "solver/mpi/communicator.h"
 
 namespace sph {
 namespace {
@@ -63,6 +65,25 @@ TEST_F(MpiExchange, IdsConservedOverManyMigrations) {
   EXPECT_GT(ex.migrated, 100u);  // 291 when measured
   std::printf("exchange_long_2d: %d snapshots, %llu incremental, %llu full (%llu rebalancing), %llu migrated\n",
               snapshots, ex.incremental, ex.full, ex.rebalancing, ex.migrated);
+}
+
+}  // namespace
+}  // namespace sph
+
+namespace sph {
+namespace {
+
+// Counts and displacements travel as ints of elements (mpi::element_type): one beyond an int is
+// refused with the exchange named, not wrapped into a negative count.
+TEST(MpiCount, RefusesMoreElementsThanAnIntHolds) {
+  const size_t most = size_t(std::numeric_limits<int>::max());
+  EXPECT_EQ(mpi::mpi_count(most, "a gather"), std::numeric_limits<int>::max());
+  try {
+    mpi::mpi_count(most + 1, "a gather");
+    ADD_FAILURE() << "no refusal";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("a gather of 2147483648 elements"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

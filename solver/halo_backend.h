@@ -40,11 +40,12 @@ class HaloBackend : public Backend {
   // The largest |x_axis - x^n_axis| of the owned particles (x^n: the Symplectic predictor's start).
   virtual double max_owned_displacement(int axis) = 0;
 
-  // The halo refresh overlapped with the interaction (docs/DESIGN.md section 7.8). Whether
-  // refresh_neighbours() reads the halo copies' state (the CPU backend sorts them into its cells
-  // again): where it does (the default), the refresh before it finishes first; where not, that
-  // refresh may stay in flight until interact().
-  virtual bool refresh_neighbours_reads_halo() const { return true; }
+  // Whether refresh_neighbours() sorts the particles again (the CPU backend, the default) or keeps
+  // every particle's index and cell (the GPU). A sort reads the halo copies' positions, so the
+  // refresh before it finishes first, and moves every index, so the wrapper's id -> index map is
+  // rebuilt after it; without a sort that refresh may stay in flight until interact() (the
+  // overlap below, docs/DESIGN.md section 7.8) and the map stays valid.
+  virtual bool refresh_neighbours_sorts() const { return true; }
   // interact() in two parts around a halo refresh in flight: interact_interior(band) computes the
   // owned particles of `band` (their pair sums, and the per-particle values every owned particle's
   // neighbours read), reading nothing of a halo copy nor anything a refresh writes, and returns how
@@ -65,9 +66,6 @@ class HaloBackend : public Backend {
   // three calls below; otherwise (the default) each step's exchange downloads the owned particles
   // and uploads owned + halo anew (upload_with_halo), and the three calls refuse (sph::Error).
   virtual bool exchanges_in_place() const { return false; }
-  // True where refresh_neighbours() keeps every particle's index (no sort: the GPU), so that the
-  // wrapper's id -> index map stays valid across it.
-  virtual bool refresh_keeps_order() const { return false; }
   // index: every owned particle, in the current order; x[k]: the coordinate of index[k] along `axis`.
   virtual void owned_coordinates(int axis, std::vector<uint32_t>& index, std::vector<double>& x);
   // What download() gives, for particles index[k] only, in that order.

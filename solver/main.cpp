@@ -115,8 +115,8 @@ int main(int argc, char** argv) {
                  "particle count and rebalanced as the fluid moves)")
       ->delimiter(',');
   app.add_flag("--mpi-full-exchange", opt.mpi_full_exchange,
-               "under mpirun: every step's exchange downloads and uploads all of a rank's particles, as the GPU "
-               "backend does, instead of moving only the migrants and the halo in place (the CPU's default; for "
+               "under mpirun: every step's exchange downloads and uploads all of a rank's particles instead of "
+               "moving only the migrants and the halo in place (the default on the CPU and the GPU; for "
                "comparisons)");
   app.add_flag("--mpi-no-overlap", opt.mpi_no_overlap,
                "under mpirun: every halo refresh finishes before the pass that follows it, instead of staying in "

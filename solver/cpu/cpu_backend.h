@@ -66,7 +66,7 @@ class CpuBackend final : public HaloBackend {
   void copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p) override;
   void remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
                          const ParticleArrays& halo) override;
-  // refresh_neighbours_reads_halo(): the default (true), since the cell list is built again.
+  // refresh_neighbours_sorts(): the default (true): refresh_neighbours() builds the cell list again.
   // The split interaction (cpu_interaction.cpp).
   size_t interact_interior(const SlabInterior& band, const std::function<void()>& progress) override;
   InteractionResult interact_rest() override;

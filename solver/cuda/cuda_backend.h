@@ -85,7 +85,7 @@ class CudaBackend final : public HaloBackend {
   // set up behind them, and only the travellers cross the bus. The arrays grow with headroom when
   // the arrivals need more room than they have.
   bool exchanges_in_place() const override { return true; }
-  bool refresh_keeps_order() const override { return true; }  // refresh_neighbours() does not sort
+  bool refresh_neighbours_sorts() const override { return false; }  // it keeps the predictor's cells
   void owned_coordinates(int axis, std::vector<uint32_t>& index, std::vector<double>& x) override;
   void copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p) override;
   void remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
@@ -115,7 +115,7 @@ class CudaBackend final : public HaloBackend {
   void upload_particles(const ParticleArrays& p, size_t owned_count);
   // The halo refresh's staging: room for `count` indices and states, once the copies out of it are done.
   IndexedStaging<HaloState>::View reserve_halo_staging(size_t count);
-  // Room for `count` particles in every per-particle array, the first n_ kept (cuda_backend_exchange.cu).
+  // Room for `count` particles in every per-particle array, the first n_ kept.
   void reserve_particles(size_t count);
   DeviceParticles view() const;
   // What every walk over the cell list needs: the physics, the grid, the arrays and the cells.

@@ -175,11 +175,11 @@ class DistributedBackend final : public Backend {
   void refresh_neighbours() override {
     check_drift();
     // The CPU sorts again (it needs the halo's positions), the GPU keeps the predictor's cells.
-    const bool deferrable = !inner_->refresh_neighbours_reads_halo();
-    begin_refresh(deferrable);
-    if (!overlap_ || !deferrable) finish_refresh();
+    const bool sorts = inner_->refresh_neighbours_sorts();
+    begin_refresh(!sorts);
+    if (!overlap_ || sorts) finish_refresh();
     inner_->refresh_neighbours();
-    if (!inner_->refresh_keeps_order()) map_ids();  // before a deferred refresh's finish, which reads it
+    if (sorts) map_ids();
   }
 
   void boundary_correction(Stage stage, const MotionStep* motions, int motion_count) override {
@@ -464,12 +464,10 @@ class DistributedBackend final : public Backend {
   // The owned particles that no halo copy can reach (HaloBackend::interact_interior). A halo copy
   // lay outside this slab [lo, hi) at the step's exchange and has moved at most m/2 along the slab
   // axis since (check_drift), so within the slab less 2h + m/2 from each face no owned particle has
-  // a halo copy closer than 2h, the kernel's support, along the axis; a periodic increment along
-  // the slab axis (the walk's query shifted by it across the seam) widens that by its length.
+  // a halo copy closer than 2h, the kernel's support, along the axis (a periodic increment along
+  // the slab axis, which would shift the walk's query across the seam, is refused in upload()).
   SlabInterior interior_band() const {
-    const PhysicsParams& ph = setup_.physics;
-    double reach = 2.0 * double(ph.h) + 0.5 * margin_;
-    if (ph.periodic_incs.axis >= 0) reach += std::fabs(axis_value(ph.periodic_incs.inc, axis_));
+    const double reach = 2.0 * double(setup_.physics.h) + 0.5 * margin_;
     const double inf = std::numeric_limits<double>::infinity();
     const double lo = rank_ > 0 ? cuts_[size_t(rank_ - 1)] : -inf, hi = rank_ < ranks_ - 1 ? cuts_[size_t(rank_)] : inf;
     return {axis_, lo + reach, hi - reach};

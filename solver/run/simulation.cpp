@@ -568,17 +568,17 @@ RunSummary Run::summary(uint64_t step0) const {
                   (unsigned long long)nl.rebuilds, (unsigned long long)nl.steps,
                   double(nl.steps) / double(nl.rebuilds), nl.mean_entries, nl.max_entries, double(nl.bytes) / 1e6,
                   nl.particles ? double(nl.bytes) / double(nl.particles) : 0.0);
-    if (ex.used)
+    if (ex.used) {
       std::printf("solve: exchanges: %llu incremental, %llu full (%llu rebalancing); %llu particles migrated\n",
                   (unsigned long long)ex.incremental, (unsigned long long)ex.full, (unsigned long long)ex.rebalancing,
                   (unsigned long long)ex.migrated);
-    if (ex.used)
       std::printf("solve: halo refreshes: %llu a rank, %llu before an interaction, %llu deferred into it (%.1f %% of "
                   "the owned particles computed meanwhile); waits (means over the ranks): %.4f s for those before an "
                   "interaction, %.4f s for the others, %.4f s in the interaction's reductions\n",
                   (unsigned long long)ex.refreshes, (unsigned long long)ex.refreshes_before_interaction,
                   (unsigned long long)ex.deferred_refreshes, 100 * ex.interior_share,
                   ex.refresh_before_interaction_wait, ex.other_refresh_wait, ex.reduction_wait);
+    }
     if (have_boundmode) print_boundmode_summary(last, bm_sum_, bm_steps_);
   }
   if (dt_at_min_)

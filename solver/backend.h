@@ -107,6 +107,13 @@ struct ExchangeStats {
   uint64_t refreshes = 0, refreshes_before_interaction = 0, deferred_refreshes = 0;
   double refresh_before_interaction_wait = 0, other_refresh_wait = 0, reduction_wait = 0;
   double interior_share = 0;
+  // Where the exchange time went (seconds, means over the ranks; together the several ranks' share
+  // of the summary's "transfers"): the steps' exchanges (migration and halo lists), of which the
+  // backend's calls (coordinates, copies, remove and append; uploads and downloads when full) and
+  // the all-to-alls; the id -> index map's rebuilds; the halo refreshes (their MPI waits above
+  // included); the counts and drift checks (all-reduces); the gathers of snapshots and exclusions.
+  double exchange_seconds = 0, exchange_backend_seconds = 0, exchange_all_to_all_seconds = 0;
+  double id_map_seconds = 0, refresh_seconds = 0, count_seconds = 0, gather_seconds = 0;
 };
 
 // What every backend refuses in setup() (gencase and solve check the case first,

@@ -31,6 +31,9 @@ static_assert(std::is_trivially_copyable_v<ExcludedParticle>);
 static_assert(std::is_trivially_copyable_v<ParticleRecord>);
 static_assert(std::is_trivially_copyable_v<HaloState>);
 
+// Where a rank's exchange time goes (solve's summary, ExchangeStats::phase_seconds).
+enum class ExchangePhase { Exchange, IdMap, Refresh, Counts, Gathers, Count };
+
 class DistributedBackend final : public Backend {
  public:
   DistributedBackend(std::vector<double> fixed_cuts, DeviceKind kind, bool announce, bool full_exchange, bool overlap)
@@ -117,7 +120,7 @@ class DistributedBackend final : public Backend {
   }
 
   void download(ParticleArrays& p) override {
-    const double t0 = now();
+    const Timed timed(*this, ExchangePhase::Gathers);
     ParticleArrays mine;
     inner_->download(mine);
     std::vector<ParticleRecord> recs(mine.size());
@@ -127,7 +130,6 @@ class DistributedBackend final : public Backend {
     l.press = true;
     p = empty_arrays(l, all.size());
     for (const ParticleRecord& r : all) append(p, r, l);
-    exchange_time_ += now() - t0;
   }
 
   size_t size() const override { return global_count_; }
@@ -142,7 +144,10 @@ class DistributedBackend final : public Backend {
       ++stats_.incremental;
     } else {
       ParticleArrays mine;
-      inner_->download(mine);
+      {
+        const Timed timed(*this, ExchangePhase::Exchange);
+        in_backend([&] { inner_->download(mine); });
+      }
       // In place, this branch is taken only because rebalancing is due.
       const bool rebalance = in_place_ || rebalance_due(mine.size(), false);
       stats_.rebalancing += rebalance;
@@ -169,6 +174,20 @@ class DistributedBackend final : public Backend {
     uint64_t interior[2] = {};
     MPI_Allreduce(interior_particles_, interior, 2, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
     s.interior_share = interior[1] ? double(interior[0]) / double(interior[1]) : 0;
+    constexpr int kPhases = int(ExchangePhase::Count);
+    double mine[kPhases + 2], mean[kPhases + 2];
+    std::copy(std::begin(phase_time_), std::end(phase_time_), mine);
+    mine[kPhases] = exchange_backend_time_;
+    mine[kPhases + 1] = exchange_all_to_all_time_;
+    MPI_Allreduce(mine, mean, kPhases + 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    for (double& m : mean) m /= ranks_;
+    s.exchange_seconds = mean[int(ExchangePhase::Exchange)];
+    s.exchange_backend_seconds = mean[kPhases];
+    s.exchange_all_to_all_seconds = mean[kPhases + 1];
+    s.id_map_seconds = mean[int(ExchangePhase::IdMap)];
+    s.refresh_seconds = mean[int(ExchangePhase::Refresh)];
+    s.count_seconds = mean[int(ExchangePhase::Counts)];
+    s.gather_seconds = mean[int(ExchangePhase::Gathers)];
     return s;
   }
 
@@ -227,7 +246,10 @@ class DistributedBackend final : public Backend {
     pending_.clear();
     inner_->collect_excluded(mine);
     map_ids();
-    const std::vector<ExcludedParticle> all = gather(mine, true);
+    const std::vector<ExcludedParticle> all = [&] {
+      const Timed timed(*this, ExchangePhase::Gathers);
+      return gather(mine, true);
+    }();
     out.insert(out.end(), all.begin(), all.end());
     global_count_ -= all.size();
     return all.size();
@@ -235,7 +257,10 @@ class DistributedBackend final : public Backend {
 
   BackendTimings timings() const override {
     BackendTimings t = inner_->timings();
-    t.transfer += exchange_time_;
+    // The backend's own transfers within the timed phases (the halo's gathers and scatters, the
+    // in-place exchange's copies) are inside those phases' times: counted once.
+    t.transfer += -inner_transfer_in_phases_;
+    for (double p : phase_time_) t.transfer += p;
     return t;
   }
 
@@ -257,30 +282,61 @@ class DistributedBackend final : public Backend {
   }
 
  private:
+  // Adds the wall time of its scope to phase_time_[phase] (scopes never nest), and the backend's
+  // transfer seconds within it to inner_transfer_in_phases_.
+  class Timed {
+   public:
+    Timed(DistributedBackend& b, ExchangePhase phase)
+        : b_(b), phase_(phase), t0_(now()), inner0_(b.inner_->timings().transfer) {}
+    ~Timed() {
+      b_.phase_time_[int(phase_)] += now() - t0_;
+      b_.inner_transfer_in_phases_ += b_.inner_->timings().transfer - inner0_;
+    }
+    Timed(const Timed&) = delete;
+    Timed& operator=(const Timed&) = delete;
+
+   private:
+    DistributedBackend& b_;
+    const ExchangePhase phase_;
+    const double t0_, inner0_;
+  };
+  template <class Fn>
+  void in_backend(Fn&& fn) {
+    const double t0 = now();
+    fn();
+    exchange_backend_time_ += now() - t0;
+  }
+  template <class T>
+  std::vector<std::vector<T>> timed_all_to_all(const std::vector<std::vector<T>>& send) {
+    const double t0 = now();
+    std::vector<std::vector<T>> got = all_to_all(send);
+    exchange_all_to_all_time_ += now() - t0;
+    return got;
+  }
+
   // Sums this rank's `owned` count (with the exclusions pending) over the ranks into
   // global_count_; true where the cuts are to be computed anew (the first distribution, or the
   // largest rank above kImbalance times the mean), never with fixed cuts.
   bool rebalance_due(uint64_t owned, bool first) {
-    const double t0 = now();
+    const Timed timed(*this, ExchangePhase::Counts);
     uint64_t count = owned + pending_.size(), total = 0, largest = 0;
     MPI_Allreduce(&count, &total, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
     MPI_Allreduce(&count, &largest, 1, MPI_UINT64_T, MPI_MAX, MPI_COMM_WORLD);
     global_count_ = total;
-    exchange_time_ += now() - t0;
     return !fixed_ && (first || double(largest) > kImbalance * double(total) / double(ranks_));
   }
 
   // The full exchange: rebalancing (when due), migration of the owned particles `mine` to their
   // slabs, the halo, and the upload of owned + halo to this rank's backend.
   void redistribute(const ParticleArrays& mine, bool rebalance) {
-    const double t0 = now();
+    const Timed timed(*this, ExchangePhase::Exchange);
     if (rebalance) this->rebalance(mine);
 
     // Migration: each particle to the rank of its slab.
     std::vector<std::vector<ParticleRecord>> send(static_cast<size_t>(ranks_));
     for (size_t i = 0; i < mine.size(); ++i) send[size_t(slab_of(cuts_, axis_value(mine.pos[i], axis_)))].push_back(pack(mine, i));
     migrated_ += mine.size() - send[size_t(rank_)].size();
-    std::vector<std::vector<ParticleRecord>> got = all_to_all(send);
+    std::vector<std::vector<ParticleRecord>> got = timed_all_to_all(send);
     std::vector<ParticleRecord> owned;
     for (auto& g : got) owned.insert(owned.end(), g.begin(), g.end());
 
@@ -292,20 +348,19 @@ class DistributedBackend final : public Backend {
         send[size_t(q)].push_back(r);
         send_ids_[size_t(q)].push_back(r.id);
       });
-    got = all_to_all(send);
+    got = timed_all_to_all(send);
     ParticleArrays local = empty_arrays(layout_, owned.size());
     for (const ParticleRecord& r : owned) append(local, r, layout_);
     const size_t owned_count = local.size();
     append_halo(got, local);
-    inner_->upload_with_halo(local, owned_count);
-    exchange_time_ += now() - t0;
+    in_backend([&] { inner_->upload_with_halo(local, owned_count); });
   }
 
   // The in-place exchange (HaloBackend::exchanges_in_place): only the migrants and the halo
   // travel; the particles that stay keep their place in the backend's arrays.
   void exchange_in_place() {
-    const double t0 = now();
-    inner_->owned_coordinates(axis_, index_, coord_);
+    const Timed timed(*this, ExchangePhase::Exchange);
+    in_backend([&] { inner_->owned_coordinates(axis_, index_, coord_); });
     // Migration: the owned particles outside this slab, to the rank of their slab.
     std::vector<std::vector<uint32_t>> leave(static_cast<size_t>(ranks_)), halo(static_cast<size_t>(ranks_));
     std::vector<uint32_t> removed;
@@ -321,7 +376,7 @@ class DistributedBackend final : public Backend {
     migrated_ += removed.size();
     std::vector<std::vector<ParticleRecord>> send(static_cast<size_t>(ranks_));
     for (int q = 0; q < ranks_; ++q) records_of(leave[size_t(q)], send[size_t(q)]);
-    const std::vector<std::vector<ParticleRecord>> arrived = all_to_all(send);
+    const std::vector<std::vector<ParticleRecord>> arrived = timed_all_to_all(send);
 
     // Halo: the particles that stayed and those that arrived, within halo_width_ of another slab.
     send_ids_.assign(size_t(ranks_), {});
@@ -339,9 +394,8 @@ class DistributedBackend final : public Backend {
         });
       }
     ParticleArrays copies = empty_arrays(layout_, 0);
-    append_halo(all_to_all(send), copies);
-    inner_->remove_and_append(removed, owned, copies);
-    exchange_time_ += now() - t0;
+    append_halo(timed_all_to_all(send), copies);
+    in_backend([&] { inner_->remove_and_append(removed, owned, copies); });
   }
 
   // fn(q) for every rank q other than this one whose slab lies within halo_width_ of coordinate x.
@@ -360,7 +414,7 @@ class DistributedBackend final : public Backend {
   void records_of(const std::vector<uint32_t>& index, std::vector<ParticleRecord>& out) {
     out.clear();
     if (index.empty()) return;
-    inner_->copy_particles(index, travel_);
+    in_backend([&] { inner_->copy_particles(index, travel_); });
     out.resize(travel_.size());
     for (size_t i = 0; i < travel_.size(); ++i) out[i] = pack(travel_, i);
   }
@@ -398,11 +452,10 @@ class DistributedBackend final : public Backend {
   // index_of_id_[id]: where particle `id` lies in the backend's arrays now. Rebuilt whole: writing
   // back only the entries of the ids held before was slower up to 8 ranks (measured, solver/README.md).
   void map_ids() {
-    const double t0 = now();
+    const Timed timed(*this, ExchangePhase::IdMap);
     index_of_id_.assign(size_t(max_id_) + 1, kNoIndex);
     const std::vector<uint32_t>& ids = inner_->current_ids();
     for (size_t i = 0; i < ids.size(); ++i) index_of_id_[ids[i]] = uint32_t(i);
-    exchange_time_ += now() - t0;
   }
 
   // The halo refresh (same lists as the step's halo exchange, so the counts are known): the halo
@@ -411,7 +464,7 @@ class DistributedBackend final : public Backend {
   // received, with the ids' indices as they are then (a sort may come in between).
   // before_interaction: no pass but the interaction reads the halo before it (so it may be deferred).
   void begin_refresh(bool before_interaction) {
-    const double t0 = now();
+    const Timed timed(*this, ExchangePhase::Refresh);
     index_.clear();
     for (int q = 0; q < ranks_; ++q)
       for (uint32_t id : send_ids_[size_t(q)])
@@ -439,12 +492,11 @@ class DistributedBackend final : public Backend {
     refresh_.start();
     refresh_before_interaction_ = before_interaction;
     ++refreshes_[before_interaction];
-    exchange_time_ += now() - t0;
   }
 
   void finish_refresh() {
     if (!refresh_.pending()) return;
-    const double t0 = now();
+    const Timed timed(*this, ExchangePhase::Refresh);
     const std::vector<HaloState>& got = refresh_.finish(refresh_wait_[refresh_before_interaction_]);
     index_.clear();
     states_.clear();
@@ -458,7 +510,6 @@ class DistributedBackend final : public Backend {
       }
     }
     inner_->set_halo_states(index_, states_);
-    exchange_time_ += now() - t0;
   }
 
   // The owned particles that no halo copy can reach (HaloBackend::interact_interior). A halo copy
@@ -477,6 +528,7 @@ class DistributedBackend final : public Backend {
   // axis (never periodic) more than half the halo's margin since the step's start (the CFL
   // condition keeps it near 0.01 h).
   void check_drift() {
+    const Timed timed(*this, ExchangePhase::Counts);
     double d = inner_->max_owned_displacement(axis_);
     double g = 0;
     MPI_Allreduce(&d, &g, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
@@ -506,7 +558,10 @@ class DistributedBackend final : public Backend {
   bool in_place_ = false;
   uint64_t migrated_ = 0;
   ExchangeStats stats_;
-  double exchange_time_ = 0;
+  // The wall time of each ExchangePhase on this rank, and within ExchangePhase::Exchange the
+  // backend's calls and the all-to-alls; the backend's transfer seconds inside the phases.
+  double phase_time_[int(ExchangePhase::Count)] = {};
+  double exchange_backend_time_ = 0, exchange_all_to_all_time_ = 0, inner_transfer_in_phases_ = 0;
   const bool overlap_;  // the refreshes before an interaction overlap it (solve --mpi-no-overlap: not)
   KnownCountsAllToAll<HaloState> refresh_;
   const std::function<void()> progress_ = [this] { refresh_.progress(); };

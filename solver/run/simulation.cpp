@@ -578,6 +578,11 @@ RunSummary Run::summary(uint64_t step0) const {
                   (unsigned long long)ex.refreshes, (unsigned long long)ex.refreshes_before_interaction,
                   (unsigned long long)ex.deferred_refreshes, 100 * ex.interior_share,
                   ex.refresh_before_interaction_wait, ex.other_refresh_wait, ex.reduction_wait);
+      std::printf("solve: exchange time (means over the ranks): %.4f s in the steps' exchanges (%.4f s of it in the "
+                  "backend's calls, %.4f s in the all-to-alls), %.4f s rebuilding the id map, %.4f s in the halo "
+                  "refreshes, %.4f s in counts and drift checks, %.4f s gathering snapshots and exclusions\n",
+                  ex.exchange_seconds, ex.exchange_backend_seconds, ex.exchange_all_to_all_seconds, ex.id_map_seconds,
+                  ex.refresh_seconds, ex.count_seconds, ex.gather_seconds);
     }
     if (have_boundmode) print_boundmode_summary(last, bm_sum_, bm_steps_);
   }

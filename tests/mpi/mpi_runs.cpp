@@ -188,6 +188,21 @@ Exchanges exchanges_of(const std::string& out) {
                                       "particles migrated",
                         &e.incremental, &e.full, &e.rebalancing, &e.migrated) == 4;
   if (!e.found) ADD_FAILURE() << out << ".log: cannot read '" << line << "'";
+  // Where the time went: the two parts of the steps' exchanges lie inside it (each figure printed
+  // to 0.1 ms, hence the 0.2 ms of rounding).
+  const std::string times = summary_line(out, "solve: exchange time ");
+  double exchange = -1, backend = -1, all_to_all = -1, id_map = -1, refresh = -1, counts = -1, gathers = -1;
+  const int read = std::sscanf(times.c_str(),
+                               "solve: exchange time (means over the ranks): %lf s in the steps' exchanges (%lf s of "
+                               "it in the backend's calls, %lf s in the all-to-alls), %lf s rebuilding the id map, "
+                               "%lf s in the halo refreshes, %lf s in counts and drift checks, %lf s gathering",
+                               &exchange, &backend, &all_to_all, &id_map, &refresh, &counts, &gathers);
+  if (read != 7) {
+    ADD_FAILURE() << out << ".log: cannot read '" << times << "'";
+  } else {
+    for (double t : {exchange, backend, all_to_all, id_map, refresh, counts, gathers}) EXPECT_GE(t, 0) << times;
+    EXPECT_LE(backend + all_to_all, exchange + 2e-4) << times;
+  }
   return e;
 }
 

@@ -232,6 +232,8 @@ CudaBackend::CudaBackend() {
   cuda_check(cudaEventCreateWithFlags(&download_done_, cudaEventDisableTiming), "cudaEventCreate");
   cuda_check(cudaEventCreateWithFlags(&halo_staged_, cudaEventDisableTiming), "cudaEventCreate");
   cuda_check(cudaMallocHost(&host_displacement_, sizeof(unsigned long long)), "cudaMallocHost");
+  cuda_check(cudaEventCreateWithFlags(&interior_done_, cudaEventDisableTiming), "cudaEventCreate");
+  cuda_check(cudaMallocHost(&host_interior_, sizeof(uint32_t)), "cudaMallocHost");
   for (int k = 0; k < kEventPool; ++k) {
     cudaEvent_t e;
     cuda_check(cudaEventCreate(&e), "cudaEventCreate");
@@ -259,6 +261,8 @@ CudaBackend::~CudaBackend() {
   if (download_done_) cudaEventDestroy(download_done_);
   if (halo_staged_) cudaEventDestroy(halo_staged_);
   if (host_displacement_) cudaFreeHost(host_displacement_);
+  if (interior_done_) cudaEventDestroy(interior_done_);
+  if (host_interior_) cudaFreeHost(host_interior_);
   if (stream_) cudaStreamDestroy(stream_);
 }
 
@@ -746,9 +750,14 @@ bool CudaBackend::boundmode_counts(uint64_t (&counts)[kBoundModeCount]) const {
 }
 
 InteractionResult CudaBackend::interact() {
+  launch_interaction_part(nullptr, false, true);
+  return finish_interaction();
+}
+
+void CudaBackend::launch_interaction_part(const SlabInterior* band, bool inside, bool clear) {
   time_begin(Pass::Interaction);
   DeviceScalars* dev = scalars_.as<DeviceScalars>();
-  cuda_check(cudaMemsetAsync(dev, 0, kStageScalarBytes, stream_), "cudaMemsetAsync");
+  if (clear) cuda_check(cudaMemsetAsync(dev, 0, kStageScalarBytes, stream_), "cudaMemsetAsync");
   InteractionArgs a = walk_args();
   a.dt_all_particles = setup_.dt_all_particles;
   a.out = dev;
@@ -757,8 +766,41 @@ InteractionResult CudaBackend::interact() {
     a.list_count = list_count_.as<uint32_t>();
     a.list_stride = list_stride_;
   }
+  if (band) {
+    a.band_axis = band->axis;
+    a.band_inside = inside;
+    a.band_lo = band->lo;
+    a.band_hi = band->hi;
+  }
   launch_interaction(variant_, a, stream_);
   time_end();
+}
+
+size_t CudaBackend::interact_interior(const SlabInterior& band, const std::function<void()>& progress) {
+  if (setup_.physics.sps) fail("interact_interior: the SPS turbulence model cannot split the interaction");
+  if (interior_band_) fail("interact_interior: called twice without interact_rest()");
+  interior_band_ = band;
+  launch_interaction_part(&*interior_band_, true, true);
+  DeviceScalars* dev = scalars_.as<DeviceScalars>();
+  cuda_check(cudaMemcpyAsync(host_interior_, &dev->interior, sizeof(uint32_t), cudaMemcpyDeviceToHost, stream_),
+             "cudaMemcpyAsync");
+  cuda_check(cudaEventRecord(interior_done_, stream_), "cudaEventRecord");
+  // The halo's messages move on while the device computes the interior (MPI progresses only in its calls).
+  cudaError_t e;
+  while ((e = cudaEventQuery(interior_done_)) == cudaErrorNotReady) progress();
+  cuda_check(e, "interior interaction");
+  return *host_interior_;
+}
+
+InteractionResult CudaBackend::interact_rest() {
+  if (!interior_band_) fail("interact_rest: without interact_interior() first");
+  launch_interaction_part(&*interior_band_, false, false);  // the maxima and counts add to the interior's
+  interior_band_.reset();
+  return finish_interaction();
+}
+
+InteractionResult CudaBackend::finish_interaction() {
+  DeviceScalars* dev = scalars_.as<DeviceScalars>();
   if (corrector_stage_next_) {
     // The corrector's interaction: its reductions choose no dt, and particles the predictor
     // flagged are skipped by the corrector until a sort puts them in the flagged bucket and

@@ -18,6 +18,7 @@
 // next synced interaction schedules puts it in the flagged bucket (a step later than without).
 #include <cuda_runtime.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,11 @@ class CudaBackend final : public HaloBackend {
   void refresh_neighbours() override;
   void boundary_correction(Stage stage, const MotionStep* motions, int motion_count) override;
   InteractionResult interact() override;
+  // Several MPI ranks: the interaction in two parts around a halo refresh in flight (halo_backend.h):
+  // the interior part's kernel, the host calling progress() until it is done, then the rest's, its
+  // reductions added to the interior's on the device.
+  size_t interact_interior(const SlabInterior& band, const std::function<void()>& progress) override;
+  InteractionResult interact_rest() override;
   std::vector<ProbeSample> probe(const std::vector<Vec3d>& points, double dry_threshold) override;
 
   void symplectic_predictor(double dt, const MotionStep* motions, int motion_count) override;
@@ -121,6 +127,10 @@ class CudaBackend final : public HaloBackend {
   // What every walk over the cell list needs: the physics, the grid, the arrays and the cells.
   InteractionArgs walk_args() const;
   IntegrationArgs integration_args() const;
+  // interact()'s two halves: the kernel (over `band`'s inside or outside where given; `clear`: the
+  // stage's reductions zeroed first), then the sync and the reductions' read-back.
+  void launch_interaction_part(const SlabInterior* band, bool inside, bool clear);
+  InteractionResult finish_interaction();
   // Sorts the keys in sort_keys() (end_bit bits), then (with_cell_starts) computes the cell
   // starts, then reorders every particle array by the sorted order. Its 16 bytes a particle of
   // keys and values (each double-buffered for CUB), and after the sort the scratch of the
@@ -201,6 +211,9 @@ class CudaBackend final : public HaloBackend {
   DeviceBlock halo_;
   uint32_t halo_count_ = 0;
   IndexedStaging<HaloState> halo_staging_;
+  std::optional<SlabInterior> interior_band_;  // set by interact_interior() until interact_rest()
+  uint32_t* host_interior_ = nullptr;          // pinned: the interior part's count
+  cudaEvent_t interior_done_ = nullptr;        // recorded behind its copy
   cudaEvent_t halo_staged_ = nullptr;  // recorded behind the last copies out of halo_staging_'s host side
   std::vector<uint32_t> host_ids_;
   DeviceBlock displacement_;

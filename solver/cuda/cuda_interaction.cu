@@ -85,12 +85,22 @@ __global__ void __launch_bounds__(kBlock, InteractionTuning<O>::min_blocks) inte
   const DeviceParticles& d = a.d;
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   const uint32_t active = a.cell_start[a.grid.cell_count()];
+  const bool interior_part = a.band_axis >= 0 && a.band_inside;
   if (i == 0) a.out->active = active;
-  if (i >= active && i < d.n && is_halo(d, i)) atomicAdd(&a.out->halo_flagged, 1u);
+  if (i >= active && i < d.n && is_halo(d, i) && !interior_part) atomicAdd(&a.out->halo_flagged, 1u);
   const float support2 = walk_support2<float>(p);
   const uint8_t fluid_type = uint8_t(ParticleType::Fluid);
-  const bool in = i < active && (!List || d.excl[i] == kExclNone) && !is_halo(d, i);
+  bool in = i < active && (!List || d.excl[i] == kExclNone) && !is_halo(d, i);
   const float4 qi = in ? d.pos[i] : make_float4(0.f, 0.f, 0.f, 0.f);
+  if (a.band_axis >= 0 && in) {  // one part of a split pass (several MPI ranks)
+    const Vec3d x = absolute_position(a.grid, qi);
+    const double c = a.band_axis == 0 ? x.x : a.band_axis == 1 ? x.y : x.z;
+    in = (c > a.band_lo && c < a.band_hi) == a.band_inside;
+  }
+  if (interior_part) {  // one atomic per warp
+    const unsigned computed = __ballot_sync(0xffffffffu, in);
+    if ((threadIdx.x & 31u) == 0 && computed) atomicAdd(&a.out->interior, uint32_t(__popc(computed)));
+  }
   const float4 vr = in ? d.velrho[i] : make_float4(0.f, 0.f, 0.f, 0.f);
   const Vec3f vel(vr.x, vr.y, vr.z);
   const bool fluid = in && type_of(qi) == fluid_type;

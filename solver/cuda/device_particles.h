@@ -55,6 +55,7 @@ struct DeviceScalars {
   uint32_t active = 0;   // particles in cells (not flagged for exclusion)
   uint32_t flagged = 0;  // collect_excluded: how many are flagged
   uint32_t halo_flagged = 0;  // several MPI ranks: halo copies in the flagged bucket (their owners count them)
+  uint32_t interior = 0;      // several MPI ranks: the particles an interior part computed (InteractionArgs::band)
   // From here on accumulated from one synced interaction to the next (each interaction clears
   // only the fields above, kStageScalarBytes): what the neighbour lists' displacement bound and
   // rebuilds need (cuda_backend.cu), read at the step's one sync.
@@ -79,6 +80,12 @@ struct InteractionArgs {
   const uint32_t* list = nullptr;
   const uint32_t* list_count = nullptr;
   uint32_t list_stride = 0;
+  // Several MPI ranks, an interaction in two parts around a halo refresh (solver/halo_backend.h):
+  // band_axis >= 0 computes only the particles whose coordinate along it lies strictly inside
+  // (band_lo, band_hi) (band_inside) or only the others; -1 (one rank, the whole pass) every one.
+  int band_axis = -1;
+  bool band_inside = false;
+  double band_lo = 0, band_hi = 0;
 };
 
 // The neighbour list's build (cuda_neighbour_list.cu): the cell list of the sort just done, on the

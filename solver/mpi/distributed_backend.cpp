@@ -202,9 +202,9 @@ class DistributedBackend final : public Backend {
   }
 
   void boundary_correction(Stage stage, const MotionStep* motions, int motion_count) override {
+    if (!wall_corrects(setup_.physics.bound, stage)) return;  // a refresh in flight stays so (DBC: into interact())
     finish_refresh();  // the ghost nodes read the halo
     inner_->boundary_correction(stage, motions, motion_count);
-    if (!wall_corrects(setup_.physics.bound, stage)) return;
     begin_refresh(true);  // corrected density, BoundMode, t_b
     if (!overlap_) finish_refresh();
   }

@@ -248,17 +248,12 @@ TEST_P(HaloBackends, SplitInteractionIsTheWholePass) {
   for (size_t k = 0; k < s_.owned; ++k) interior += s_.p.pos[k].x < s_.cut - support;
   ASSERT_GT(interior, 0u);
   ASSERT_LT(interior, s_.owned);
-  if (GetParam() == DeviceKind::Cpu) {
-    EXPECT_EQ(computed, interior);
-    EXPECT_GT(progress_calls, 0);
-  } else {
-    EXPECT_EQ(computed, 0u);
-  }
+  EXPECT_EQ(computed, interior);
+  // The CPU calls progress() between its blocks; the GPU while its interior kernel runs (none if it is done first).
+  if (GetParam() == DeviceKind::Cpu) EXPECT_GT(progress_calls, 0);
 
-  if (GetParam() == DeviceKind::Cpu) {
-    const auto [r_wide, got_wide] = split(s_.cut, computed, progress_calls);
-    EXPECT_NE(got_wide.vel, want.vel) << "a band reaching the halo copies read no stale state";
-  }
+  const auto [r_wide, got_wide] = split(s_.cut, computed, progress_calls);
+  EXPECT_NE(got_wide.vel, want.vel) << "a band reaching the halo copies read no stale state";
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, HaloBackends, ::testing::Values(DeviceKind::Cpu, DeviceKind::Gpu),

@@ -80,8 +80,8 @@ namespace {
 
 }  // namespace
 
-void HaloBackend::owned_coordinates(int, std::vector<uint32_t>&, std::vector<double>&) {
-  refuse_in_place(*this, "owned_coordinates");
+void HaloBackend::owned_near_faces(int, double, double, std::vector<uint32_t>&, std::vector<double>&) {
+  refuse_in_place(*this, "owned_near_faces");
 }
 
 void HaloBackend::copy_particles(const std::vector<uint32_t>&, ParticleArrays&) {

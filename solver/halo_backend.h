@@ -66,8 +66,10 @@ class HaloBackend : public Backend {
   // three calls below; otherwise (the default) each step's exchange downloads the owned particles
   // and uploads owned + halo anew (upload_with_halo), and the three calls refuse (sph::Error).
   virtual bool exchanges_in_place() const { return false; }
-  // index: every owned particle, in the current order; x[k]: the coordinate of index[k] along `axis`.
-  virtual void owned_coordinates(int axis, std::vector<uint32_t>& index, std::vector<double>& x);
+  // index: the owned particles whose coordinate along `axis` does not lie strictly between lo and
+  // hi (those that may leave the slab or be a halo copy elsewhere), in the current order; x[k]:
+  // that coordinate of index[k]. lo = hi: every owned particle.
+  virtual void owned_near_faces(int axis, double lo, double hi, std::vector<uint32_t>& index, std::vector<double>& x);
   // What download() gives, for particles index[k] only, in that order.
   virtual void copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p);
   // Drops every halo copy and the owned particles `remove` (indices in the current order), keeping

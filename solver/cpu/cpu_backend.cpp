@@ -176,14 +176,17 @@ void CpuBackend::copy_particles(const std::vector<uint32_t>& index, ParticleArra
   }
 }
 
-void CpuBackend::owned_coordinates(int axis, std::vector<uint32_t>& index, std::vector<double>& x) {
+void CpuBackend::owned_near_faces(int axis, double lo, double hi, std::vector<uint32_t>& index,
+                                  std::vector<double>& x) {
   index.clear();
   x.clear();
-  for (size_t i = 0; i < id_.size(); ++i)
-    if (!is_halo(i)) {
+  for (size_t i = 0; i < id_.size(); ++i) {
+    const double c = mpi::axis_value(pos_[i], axis);
+    if (!is_halo(i) && !(lo < c && c < hi)) {
       index.push_back(uint32_t(i));
-      x.push_back(mpi::axis_value(pos_[i], axis));
+      x.push_back(c);
     }
+  }
 }
 
 void CpuBackend::remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,

@@ -62,7 +62,7 @@ class CpuBackend final : public HaloBackend {
   void set_halo_states(const std::vector<uint32_t>& index, const std::vector<HaloState>& states) override;
   double max_owned_displacement(int axis) override;
   bool exchanges_in_place() const override { return true; }
-  void owned_coordinates(int axis, std::vector<uint32_t>& index, std::vector<double>& x) override;
+  void owned_near_faces(int axis, double lo, double hi, std::vector<uint32_t>& index, std::vector<double>& x) override;
   void copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p) override;
   void remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
                          const ParticleArrays& halo) override;

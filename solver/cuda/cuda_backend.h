@@ -92,7 +92,7 @@ class CudaBackend final : public HaloBackend {
   // the arrivals need more room than they have.
   bool exchanges_in_place() const override { return true; }
   bool refresh_neighbours_sorts() const override { return false; }  // it keeps the predictor's cells
-  void owned_coordinates(int axis, std::vector<uint32_t>& index, std::vector<double>& x) override;
+  void owned_near_faces(int axis, double lo, double hi, std::vector<uint32_t>& index, std::vector<double>& x) override;
   void copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p) override;
   void remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
                          const ParticleArrays& halo) override;
@@ -221,8 +221,8 @@ class CudaBackend final : public HaloBackend {
   // synchronisation) and its count of boundary particles removed.
   IndexedStaging<TravellingParticle> travel_staging_;
   DeviceBlock boundary_removed_;
-  std::vector<double> host_coords_;
-  std::vector<uint8_t> host_halo_flags_;
+  DeviceBlock select_temp_, selected_count_;  // owned_near_faces(): the selection's scratch and count
+  PinnedBlock host_selected_count_;
   unsigned long long* host_displacement_ = nullptr;  // pinned
 
   std::vector<PendingTiming> pending_;

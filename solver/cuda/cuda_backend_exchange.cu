@@ -11,28 +11,34 @@
 
 namespace sph {
 
-void CudaBackend::owned_coordinates(int axis, std::vector<uint32_t>& index, std::vector<double>& x) {
+void CudaBackend::owned_near_faces(int axis, double lo, double hi, std::vector<uint32_t>& index,
+                                   std::vector<double>& x) {
   index.clear();
   x.clear();
   if (n_ == 0) return;
-  // acedrho_'s block (16 bytes a particle) is dead here: the exchange precedes the step's sort.
+  // acedrho_'s block (16 bytes a particle) is dead here, the exchange preceding the step's sort:
+  // the coordinates (8 bytes a particle) first, then the indices (4).
   double* coords = acedrho_.as<double>();
-  launch_axis_coordinates(grid_, view(), axis, coords, stream_);
-  host_coords_.resize(n_);
-  cuda_check(cudaMemcpyAsync(host_coords_.data(), coords, size_t(n_) * sizeof(double), cudaMemcpyDeviceToHost, stream_),
+  uint32_t* selected = reinterpret_cast<uint32_t*>(coords + n_);
+  if (selected_count_.empty()) {
+    selected_count_.allocate(sizeof(uint32_t));
+    host_selected_count_.allocate(sizeof(uint32_t));
+  }
+  launch_near_faces(grid_, view(), axis, lo, hi, selected, coords, selected_count_.as<uint32_t>(), select_temp_,
+                    stream_);
+  cuda_check(cudaMemcpyAsync(host_selected_count_.data(), selected_count_.data(), sizeof(uint32_t),
+                             cudaMemcpyDeviceToHost, stream_),
              "cudaMemcpyAsync");
-  host_halo_flags_.assign(n_, 0);
-  if (!halo_.empty())
-    cuda_check(cudaMemcpyAsync(host_halo_flags_.data(), halo_.as<void>(), n_, cudaMemcpyDeviceToHost, stream_),
-               "cudaMemcpyAsync");
-  cuda_check(cudaStreamSynchronize(stream_), "owned_coordinates");
-  index.reserve(n_ - halo_count_);
-  x.reserve(n_ - halo_count_);
-  for (uint32_t i = 0; i < n_; ++i)
-    if (!host_halo_flags_[i]) {
-      index.push_back(i);
-      x.push_back(host_coords_[i]);
-    }
+  cuda_check(cudaStreamSynchronize(stream_), "owned_near_faces");
+  const uint32_t count = *host_selected_count_.as<uint32_t>();
+  index.resize(count);
+  x.resize(count);
+  if (count == 0) return;
+  cuda_check(cudaMemcpyAsync(index.data(), selected, count * sizeof(uint32_t), cudaMemcpyDeviceToHost, stream_),
+             "cudaMemcpyAsync");
+  cuda_check(cudaMemcpyAsync(x.data(), coords, count * sizeof(double), cudaMemcpyDeviceToHost, stream_),
+             "cudaMemcpyAsync");
+  cuda_check(cudaStreamSynchronize(stream_), "owned_near_faces");
 }
 
 void CudaBackend::copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p) {

@@ -1,7 +1,11 @@
 // The in-place exchange of several MPI ranks on the GPU (solver/halo_backend.h, docs/DESIGN.md
-// section 7.8): the owned particles' slab-axis coordinates, the travellers' gather, the stable
+// section 7.8): the owned particles near the slab's faces and their slab-axis coordinates (a stable
+// selection, cub::DeviceSelect), the travellers' gather, the stable
 // partition's keys that put the halo copies and the migrants last, and the arrivals' set-up. One
 // thread per entry; the host side is cuda_backend_exchange.cu.
+#include <cub/device/device_select.cuh>
+#include <thrust/iterator/counting_iterator.h>
+
 #include "solver/cuda/device_particles.h"
 
 namespace sph {
@@ -12,11 +16,29 @@ constexpr int kBlock = 256;
 
 unsigned blocks_for(uint32_t n) { return (n + kBlock - 1) / kBlock; }
 
-__global__ void axis_coordinates_kernel(CellGrid g, DeviceParticles d, int axis, double* out) {
-  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= d.n) return;
+__device__ __forceinline__ double axis_coordinate(const CellGrid& g, const DeviceParticles& d, uint32_t i, int axis) {
   const Vec3d x = absolute_position(g, d.pos[i]);
-  out[i] = axis == 0 ? x.x : axis == 1 ? x.y : x.z;
+  return axis == 0 ? x.x : axis == 1 ? x.y : x.z;
+}
+
+// The owned particles whose coordinate does not lie strictly inside (lo, hi).
+struct NearFace {
+  CellGrid g;
+  DeviceParticles d;
+  int axis;
+  double lo, hi;
+  __device__ bool operator()(uint32_t i) const {
+    if (is_halo(d, i)) return false;
+    const double c = axis_coordinate(g, d, i, axis);
+    return !(lo < c && c < hi);
+  }
+};
+
+// out[k] = the coordinate of particle index[k], k < *count (the selection's count, on the device).
+__global__ void axis_coordinates_kernel(CellGrid g, DeviceParticles d, int axis, const uint32_t* index,
+                                        const uint32_t* count, double* out) {
+  const uint32_t k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k < *count) out[k] = axis_coordinate(g, d, index[k], axis);
 }
 
 __global__ void bound_slots_kernel(const uint32_t* bound_list, uint32_t count, uint32_t* slot_of) {
@@ -87,8 +109,16 @@ __global__ void travel_append_kernel(IntegrationArgs a, uint32_t first, const Tr
 
 }  // namespace
 
-void launch_axis_coordinates(const CellGrid& grid, const DeviceParticles& d, int axis, double* out, cudaStream_t s) {
-  if (d.n) axis_coordinates_kernel<<<blocks_for(d.n), kBlock, 0, s>>>(grid, d, axis, out);
+void launch_near_faces(const CellGrid& grid, const DeviceParticles& d, int axis, double lo, double hi, uint32_t* index,
+                       double* coords, uint32_t* count, DeviceBlock& temp, cudaStream_t s) {
+  const NearFace near{grid, d, axis, lo, hi};
+  const thrust::counting_iterator<uint32_t> all(0);
+  size_t bytes = 0;
+  cuda_check(cub::DeviceSelect::If(nullptr, bytes, all, index, count, int(d.n), near, s),
+             "cub::DeviceSelect::If (size query)");
+  if (temp.bytes() < bytes) temp.allocate(bytes);
+  cuda_check(cub::DeviceSelect::If(temp.data(), bytes, all, index, count, int(d.n), near, s), "cub::DeviceSelect::If");
+  if (d.n) axis_coordinates_kernel<<<blocks_for(d.n), kBlock, 0, s>>>(grid, d, axis, index, count, coords);
 }
 
 void launch_bound_slots(const uint32_t* bound_list, uint32_t count, uint32_t* slot_of, cudaStream_t s) {

@@ -13,6 +13,7 @@
 #include "common/point_interpolation.h"
 #include "common/vec.h"
 #include "solver/cuda/cell_position.h"
+#include "solver/cuda/device_memory.h"
 #include "solver/halo_state.h"
 #include "solver/physics/boundmode.h"
 #include "solver/physics/cell_grid.h"
@@ -192,8 +193,11 @@ struct TravellingParticle {
   uint16_t mk = 0;
   uint8_t type = 0, boundmode = 0;
 };
-// out[i] = particle i's coordinate along `axis`, i < d.n.
-void launch_axis_coordinates(const CellGrid& grid, const DeviceParticles& d, int axis, double* out, cudaStream_t s);
+// index[k], k < *count: the owned particles whose coordinate along `axis` does not lie strictly
+// inside (lo, hi), in index order; coords[k]: that coordinate. index and coords hold d.n entries;
+// temp: the selection's scratch, grown as needed.
+void launch_near_faces(const CellGrid& grid, const DeviceParticles& d, int axis, double lo, double hi, uint32_t* index,
+                       double* coords, uint32_t* count, DeviceBlock& temp, cudaStream_t s);
 // slot_of[bound_list[t]] = t, t < count (the other entries untouched).
 void launch_bound_slots(const uint32_t* bound_list, uint32_t count, uint32_t* slot_of, cudaStream_t s);
 // out[k] = particle index[k]; slot_of (null where the case has no normals) gives its normal's slot.

@@ -360,7 +360,11 @@ class DistributedBackend final : public Backend {
   // travel; the particles that stay keep their place in the backend's arrays.
   void exchange_in_place() {
     const Timed timed(*this, ExchangePhase::Exchange);
-    in_backend([&] { inner_->owned_coordinates(axis_, index_, coord_); });
+    // Only a particle within halo_width_ of this slab's faces (or beyond them) can leave it or be
+    // a halo copy of another rank; the band it skips is a little narrower than that (rounding).
+    const double inf = std::numeric_limits<double>::infinity(), reach = 1.001 * halo_width_;
+    const double lo = rank_ > 0 ? cuts_[size_t(rank_ - 1)] : -inf, hi = rank_ < ranks_ - 1 ? cuts_[size_t(rank_)] : inf;
+    in_backend([&] { inner_->owned_near_faces(axis_, lo + reach, hi - reach, index_, coord_); });
     // Migration: the owned particles outside this slab, to the rank of their slab.
     std::vector<std::vector<uint32_t>> leave(static_cast<size_t>(ranks_)), halo(static_cast<size_t>(ranks_));
     std::vector<uint32_t> removed;

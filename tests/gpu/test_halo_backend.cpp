@@ -133,6 +133,41 @@ TEST_P(HaloBackends, CopiesAreNeighboursOnly) {
   for (uint32_t id : down.id) EXPECT_EQ(halo_ids_.count(id), 0u) << "halo copy " << id << " downloaded";
 }
 
+// The in-place exchange's candidates (owned_near_faces): the owned particles outside a band along
+// x, in index order, with their coordinates, against a brute force over the owned particles' own
+// copies (copy_particles), after a sort has put them in cell order.
+TEST_P(HaloBackends, NearFacesAreTheOwnedOutsideTheBand) {
+  b_->build_neighbours();
+  std::vector<uint32_t> owned;
+  const std::vector<uint32_t>& cur = b_->current_ids();
+  for (size_t i = 0; i < cur.size(); ++i)
+    if (!halo_ids_.count(cur[i])) owned.push_back(uint32_t(i));
+  ASSERT_EQ(owned.size(), s_.owned);
+  ParticleArrays copies;
+  b_->copy_particles(owned, copies);
+  ASSERT_EQ(copies.size(), owned.size());
+  double lo = 1e300, hi = -1e300;
+  for (const Vec3d& x : copies.pos) lo = std::min(lo, x.x), hi = std::max(hi, x.x);
+  const double band_lo = lo + 0.3 * (hi - lo), band_hi = lo + 0.7 * (hi - lo);
+  for (const auto& [a, b] : {std::pair{band_lo, band_hi}, std::pair{band_lo, band_lo}}) {
+    std::vector<uint32_t> want_index;
+    std::vector<double> want_x;
+    for (size_t k = 0; k < owned.size(); ++k)
+      if (!(a < copies.pos[k].x && copies.pos[k].x < b)) want_index.push_back(owned[k]), want_x.push_back(copies.pos[k].x);
+    std::vector<uint32_t> index;
+    std::vector<double> x;
+    b_->owned_near_faces(0, a, b, index, x);
+    EXPECT_EQ(index, want_index) << "band (" << a << ", " << b << ")";
+    EXPECT_EQ(x, want_x) << "band (" << a << ", " << b << ")";
+    if (a < b) {
+      EXPECT_GT(index.size(), 0u);
+      EXPECT_LT(index.size(), owned.size());
+    } else {
+      EXPECT_EQ(index.size(), owned.size());
+    }
+  }
+}
+
 TEST_P(HaloBackends, StatesTravelByIndex) {
   b_->build_neighbours();
   std::vector<uint32_t> ids;

@@ -99,7 +99,6 @@ class KnownCountsAllToAll {
     layout(recv, rcount_, rdispl_, rbuf_);
   }
   std::vector<T>& send_buffer() { return sbuf_; }
-  size_t recv_begin(int r) const { return size_t(rdispl_[size_t(r)]); }
 
   void start() {
     if (pending()) fail("KnownCountsAllToAll::start: the previous exchange was not finished");
@@ -113,8 +112,8 @@ class KnownCountsAllToAll {
     int done = 0;
     if (request_ != MPI_REQUEST_NULL) MPI_Test(&request_, &done, MPI_STATUS_IGNORE);
   }
-  // Waits (MPI_Wait); the seconds waited are added to `waited`. The elements from rank r lie at
-  // [recv_begin(r), recv_begin(r + 1)) of the result.
+  // Waits (MPI_Wait); the seconds waited are added to `waited`. The result holds the elements
+  // received rank after rank, each rank's as many as set_counts() said.
   const std::vector<T>& finish(double& waited) {
     const double t0 = MPI_Wtime();
     MPI_Wait(&request_, MPI_STATUS_IGNORE);

@@ -460,6 +460,30 @@ class DistributedBackend final : public Backend {
     index_of_id_.assign(size_t(max_id_) + 1, kNoIndex);
     const std::vector<uint32_t>& ids = inner_->current_ids();
     for (size_t i = 0; i < ids.size(); ++i) index_of_id_[ids[i]] = uint32_t(i);
+    plan_refresh();
+  }
+
+  // The halo refresh's indices in the backend's order, from the step's halo lists and the id map:
+  // the states sent (the particles still held), whether some were collected since the exchange,
+  // the copies that take the states received, and whether every one of them is still held. In
+  // the usual case (nothing collected) the refresh reads into and writes from MPI's buffers whole.
+  void plan_refresh() {
+    refresh_send_counts_.assign(size_t(ranks_), 0);
+    refresh_recv_counts_.assign(size_t(ranks_), 0);
+    refresh_send_index_.clear();
+    refresh_recv_index_.clear();
+    for (int q = 0; q < ranks_; ++q) {
+      refresh_send_counts_[size_t(q)] = send_ids_[size_t(q)].size();
+      refresh_recv_counts_[size_t(q)] = recv_ids_[size_t(q)].size();
+      for (uint32_t id : send_ids_[size_t(q)])
+        if (index_of_id_[id] != kNoIndex) refresh_send_index_.push_back(index_of_id_[id]);
+      for (uint32_t id : recv_ids_[size_t(q)]) refresh_recv_index_.push_back(index_of_id_[id]);
+    }
+    size_t sent = 0;
+    for (size_t c : refresh_send_counts_) sent += c;
+    refresh_sends_all_ = refresh_send_index_.size() == sent;
+    refresh_receives_all_ =
+        std::find(refresh_recv_index_.begin(), refresh_recv_index_.end(), kNoIndex) == refresh_recv_index_.end();
   }
 
   // The halo refresh (same lists as the step's halo exchange, so the counts are known): the halo
@@ -469,30 +493,25 @@ class DistributedBackend final : public Backend {
   // before_interaction: no pass but the interaction reads the halo before it (so it may be deferred).
   void begin_refresh(bool before_interaction) {
     const Timed timed(*this, ExchangePhase::Refresh);
-    index_.clear();
-    for (int q = 0; q < ranks_; ++q)
-      for (uint32_t id : send_ids_[size_t(q)])
-        if (index_of_id_[id] != kNoIndex) index_.push_back(index_of_id_[id]);
-    inner_->halo_states(index_, states_);
-    std::vector<size_t> send_counts(static_cast<size_t>(ranks_)), recv_counts(static_cast<size_t>(ranks_));
-    for (int q = 0; q < ranks_; ++q) {
-      send_counts[size_t(q)] = send_ids_[size_t(q)].size();
-      recv_counts[size_t(q)] = recv_ids_[size_t(q)].size();
-    }
-    refresh_.set_counts(send_counts, recv_counts);
+    refresh_.set_counts(refresh_send_counts_, refresh_recv_counts_);
     std::vector<HaloState>& send = refresh_.send_buffer();
-    size_t at = 0, k = 0;
-    for (int q = 0; q < ranks_; ++q)
-      for (uint32_t id : send_ids_[size_t(q)]) {
-        HaloState& s = send[k++];
-        if (index_of_id_[id] != kNoIndex) {
-          s = states_[at++];
-        } else {  // collected since the exchange: gone for the neighbours too
-          s = HaloState{};
-          s.excl = kExclOut;
-          s.gone = 1;
+    if (refresh_sends_all_) {
+      inner_->halo_states(refresh_send_index_, send);
+    } else {
+      inner_->halo_states(refresh_send_index_, states_);
+      size_t at = 0, k = 0;
+      for (int q = 0; q < ranks_; ++q)
+        for (uint32_t id : send_ids_[size_t(q)]) {
+          HaloState& s = send[k++];
+          if (index_of_id_[id] != kNoIndex) {
+            s = states_[at++];
+          } else {  // collected since the exchange: gone for the neighbours too
+            s = HaloState{};
+            s.excl = kExclOut;
+            s.gone = 1;
+          }
         }
-      }
+    }
     refresh_.start();
     refresh_before_interaction_ = before_interaction;
     ++refreshes_[before_interaction];
@@ -502,17 +521,17 @@ class DistributedBackend final : public Backend {
     if (!refresh_.pending()) return;
     const Timed timed(*this, ExchangePhase::Refresh);
     const std::vector<HaloState>& got = refresh_.finish(refresh_wait_[refresh_before_interaction_]);
+    if (refresh_receives_all_) {  // got lies in the order of refresh_recv_index_ (rank after rank)
+      inner_->set_halo_states(refresh_recv_index_, got);
+      return;
+    }
     index_.clear();
     states_.clear();
-    for (int q = 0; q < ranks_; ++q) {
-      const size_t from = refresh_.recv_begin(q);
-      for (size_t k = 0; k < recv_ids_[size_t(q)].size(); ++k) {
-        const uint32_t i = index_of_id_[recv_ids_[size_t(q)][k]];
-        if (i == kNoIndex) continue;
-        index_.push_back(i);
-        states_.push_back(got[from + k]);
+    for (size_t k = 0; k < refresh_recv_index_.size(); ++k)
+      if (refresh_recv_index_[k] != kNoIndex) {
+        index_.push_back(refresh_recv_index_[k]);
+        states_.push_back(got[k]);
       }
-    }
     inner_->set_halo_states(index_, states_);
   }
 
@@ -555,6 +574,10 @@ class DistributedBackend final : public Backend {
   std::vector<ExcludedParticle> pending_;
   std::vector<std::vector<uint32_t>> send_ids_, recv_ids_;
   std::vector<uint32_t> index_of_id_;
+  // plan_refresh()'s lists, valid until the next map_ids().
+  std::vector<size_t> refresh_send_counts_, refresh_recv_counts_;
+  std::vector<uint32_t> refresh_send_index_, refresh_recv_index_;
+  bool refresh_sends_all_ = true, refresh_receives_all_ = true;
   std::vector<uint32_t> index_;   // scratch of the refresh and of exchange_in_place
   std::vector<HaloState> states_;
   std::vector<double> coord_;     // exchange_in_place's scratch

@@ -84,11 +84,12 @@ void HaloBackend::owned_near_faces(int, double, double, std::vector<uint32_t>&, 
   refuse_in_place(*this, "owned_near_faces");
 }
 
-void HaloBackend::copy_particles(const std::vector<uint32_t>&, ParticleArrays&) {
-  refuse_in_place(*this, "copy_particles");
+void HaloBackend::copy_records(const std::vector<uint32_t>&, std::vector<mpi::ParticleRecord>&) {
+  refuse_in_place(*this, "copy_records");
 }
 
-void HaloBackend::remove_and_append(const std::vector<uint32_t>&, const ParticleArrays&, const ParticleArrays&) {
+void HaloBackend::remove_and_append(const std::vector<uint32_t>&, const std::vector<mpi::ParticleRecord>&,
+                                    const std::vector<mpi::ParticleRecord>&) {
   refuse_in_place(*this, "remove_and_append");
 }
 

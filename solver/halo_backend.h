@@ -16,6 +16,7 @@
 
 #include "solver/backend.h"
 #include "solver/halo_state.h"
+#include "solver/mpi/particle_record.h"
 
 namespace sph {
 
@@ -70,13 +71,14 @@ class HaloBackend : public Backend {
   // hi (those that may leave the slab or be a halo copy elsewhere), in the current order; x[k]:
   // that coordinate of index[k]. lo = hi: every owned particle.
   virtual void owned_near_faces(int axis, double lo, double hi, std::vector<uint32_t>& index, std::vector<double>& x);
-  // What download() gives, for particles index[k] only, in that order.
-  virtual void copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p);
+  // out[k]: particle index[k] as the ranks exchange it (what download() gives of it, but the
+  // pressure: 0, the receiving backend computes it from the density).
+  virtual void copy_records(const std::vector<uint32_t>& index, std::vector<mpi::ParticleRecord>& out);
   // Drops every halo copy and the owned particles `remove` (indices in the current order), keeping
   // the order of the others, then appends `owned` as owned particles and `halo` as halo copies,
   // each set up as upload() sets up a particle. The indices change: read current_ids() anew.
-  virtual void remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
-                                 const ParticleArrays& halo);
+  virtual void remove_and_append(const std::vector<uint32_t>& remove, const std::vector<mpi::ParticleRecord>& owned,
+                                 const std::vector<mpi::ParticleRecord>& halo);
 };
 
 std::unique_ptr<HaloBackend> make_halo_backend(DeviceKind kind);  // backend.cpp

@@ -176,6 +176,27 @@ void CpuBackend::copy_particles(const std::vector<uint32_t>& index, ParticleArra
   }
 }
 
+void CpuBackend::copy_records(const std::vector<uint32_t>& index, std::vector<mpi::ParticleRecord>& out) {
+  const bool verlet = setup_.algorithm == StepAlgorithm::Verlet;
+  out.resize(index.size());
+  for (size_t k = 0; k < index.size(); ++k) {
+    const size_t i = index[k];
+    if (i >= id_.size()) fail("copy_records: index ", i, " of ", id_.size(), " particles");
+    mpi::ParticleRecord& r = out[k];
+    r = mpi::ParticleRecord{};
+    r.pos = pos_[i];
+    r.vel = vel_[i];
+    r.rho = rho_[i];
+    r.id = id_[i];
+    r.mk = mk_[i];
+    r.type = type_[i];
+    if (!normal_.empty()) r.normal = normal_[i];
+    if (!boundmode_.empty()) r.boundmode = boundmode_[i];
+    r.vel_prev = verlet ? vel_pre_[i] : r.vel;
+    r.rho_prev = verlet ? rho_pre_[i] : r.rho;
+  }
+}
+
 void CpuBackend::owned_near_faces(int axis, double lo, double hi, std::vector<uint32_t>& index,
                                   std::vector<double>& x) {
   index.clear();
@@ -189,8 +210,8 @@ void CpuBackend::owned_near_faces(int axis, double lo, double hi, std::vector<ui
   }
 }
 
-void CpuBackend::remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
-                                   const ParticleArrays& halo) {
+void CpuBackend::remove_and_append(const std::vector<uint32_t>& remove, const std::vector<mpi::ParticleRecord>& owned,
+                                   const std::vector<mpi::ParticleRecord>& halo) {
   std::vector<uint8_t> gone(id_.size(), 0);
   for (uint32_t i : remove) {
     if (i >= id_.size()) fail("remove_and_append: index ", i, " of ", id_.size(), " particles");
@@ -202,8 +223,15 @@ void CpuBackend::remove_and_append(const std::vector<uint32_t>& remove, const Pa
     if (!gone[i] && !is_halo(i)) keep.push_back(uint32_t(i));
   permute(keep);
   halo_count_ = 0;
-  append_particles(owned, false);
-  append_particles(halo, true);
+  mpi::RecordLayout layout;
+  layout.normal = !normal_.empty();
+  layout.boundmode = !boundmode_.empty();
+  layout.verlet = setup_.algorithm == StepAlgorithm::Verlet;
+  for (const auto* records : {&owned, &halo}) {
+    ParticleArrays p = mpi::empty_arrays(layout, records->size());
+    for (const mpi::ParticleRecord& r : *records) mpi::append(p, r, layout);
+    append_particles(p, records == &halo);
+  }
 }
 
 void CpuBackend::permute(const std::vector<uint32_t>& order) {

@@ -63,9 +63,9 @@ class CpuBackend final : public HaloBackend {
   double max_owned_displacement(int axis) override;
   bool exchanges_in_place() const override { return true; }
   void owned_near_faces(int axis, double lo, double hi, std::vector<uint32_t>& index, std::vector<double>& x) override;
-  void copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p) override;
-  void remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
-                         const ParticleArrays& halo) override;
+  void copy_records(const std::vector<uint32_t>& index, std::vector<mpi::ParticleRecord>& out) override;
+  void remove_and_append(const std::vector<uint32_t>& remove, const std::vector<mpi::ParticleRecord>& owned,
+                         const std::vector<mpi::ParticleRecord>& halo) override;
   // refresh_neighbours_sorts(): the default (true): refresh_neighbours() builds the cell list again.
   // The split interaction (cpu_interaction.cpp).
   size_t interact_interior(const SlabInterior& band, const std::function<void()>& progress) override;
@@ -95,6 +95,8 @@ class CpuBackend final : public HaloBackend {
   void permute(const std::vector<uint32_t>& order);
   // Appends p's particles as upload() sets them up (halo: as halo copies).
   void append_particles(const ParticleArrays& p, bool halo);
+  // What download() gives, for particles index[k] only, in that order.
+  void copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p);
   void move_boundaries(const MotionStep* motions, int motion_count);
   int motion_slot(size_t i) const;
   int floating_body(size_t i) const;  // -1: not a floating body's particle

@@ -93,9 +93,9 @@ class CudaBackend final : public HaloBackend {
   bool exchanges_in_place() const override { return true; }
   bool refresh_neighbours_sorts() const override { return false; }  // it keeps the predictor's cells
   void owned_near_faces(int axis, double lo, double hi, std::vector<uint32_t>& index, std::vector<double>& x) override;
-  void copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p) override;
-  void remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
-                         const ParticleArrays& halo) override;
+  void copy_records(const std::vector<uint32_t>& index, std::vector<mpi::ParticleRecord>& out) override;
+  void remove_and_append(const std::vector<uint32_t>& remove, const std::vector<mpi::ParticleRecord>& owned,
+                         const std::vector<mpi::ParticleRecord>& halo) override;
 
   // Tests: the last interaction's dv/dt (xyz) and drho/dt (w) of the n particles, in the
   // backend's current order (valid until the next sort: build_neighbours, collect_excluded).
@@ -219,7 +219,7 @@ class CudaBackend final : public HaloBackend {
   DeviceBlock displacement_;
   // The in-place exchange's staging (indices, then travellers; every use ends with a
   // synchronisation) and its count of boundary particles removed.
-  IndexedStaging<TravellingParticle> travel_staging_;
+  IndexedStaging<mpi::ParticleRecord> travel_staging_;
   DeviceBlock boundary_removed_;
   DeviceBlock select_temp_, selected_count_;  // owned_near_faces(): the selection's scratch and count
   PinnedBlock host_selected_count_;

@@ -5,7 +5,6 @@
 // cuda_exchange.cu.
 #include <cstring>
 
-#include "common/eos.h"
 #include "common/error.h"
 #include "solver/cuda/cuda_backend.h"
 
@@ -41,20 +40,12 @@ void CudaBackend::owned_near_faces(int axis, double lo, double hi, std::vector<u
   cuda_check(cudaStreamSynchronize(stream_), "owned_near_faces");
 }
 
-void CudaBackend::copy_particles(const std::vector<uint32_t>& index, ParticleArrays& p) {
+void CudaBackend::copy_records(const std::vector<uint32_t>& index, std::vector<mpi::ParticleRecord>& out) {
   const size_t count = index.size();
-  const bool verlet = setup_.algorithm == StepAlgorithm::Verlet;
-  p = ParticleArrays{};
-  p.resize(count, has_normals_);
-  p.press.resize(count);
-  if (!boundmode_.empty()) p.boundmode.resize(count);
-  if (verlet) {
-    p.vel_prev.resize(count);
-    p.rho_prev.resize(count);
-  }
+  out.resize(count);
   if (count == 0) return;
   for (uint32_t i : index)
-    if (i >= n_) fail("copy_particles: index ", i, " of ", n_, " particles");
+    if (i >= n_) fail("copy_records: index ", i, " of ", n_, " particles");
   const auto st = travel_staging_.reserve(count);
   std::memcpy(st.host_index, index.data(), count * sizeof(uint32_t));
   cuda_check(cudaMemcpyAsync(st.dev_index, st.host_index, count * sizeof(uint32_t), cudaMemcpyHostToDevice, stream_),
@@ -66,52 +57,19 @@ void CudaBackend::copy_particles(const std::vector<uint32_t>& index, ParticleArr
     cuda_check(cudaMemsetAsync(slot_of, 0xff, size_t(n_) * sizeof(uint32_t), stream_), "cudaMemsetAsync");
     launch_bound_slots(bound_list_.as<uint32_t>(), bound_count_, slot_of, stream_);
   }
-  launch_travel_gather(grid_, view(), slot_of, st.dev_index, uint32_t(count), st.dev_items, stream_);
-  cuda_check(cudaMemcpyAsync(st.host_items, st.dev_items, count * sizeof(TravellingParticle),
-                             cudaMemcpyDeviceToHost, stream_),
+  launch_travel_gather(grid_, view(), slot_of, setup_.algorithm == StepAlgorithm::Verlet, st.dev_index,
+                       uint32_t(count), st.dev_items, stream_);
+  cuda_check(cudaMemcpyAsync(st.host_items, st.dev_items, count * sizeof(mpi::ParticleRecord), cudaMemcpyDeviceToHost,
+                             stream_),
              "cudaMemcpyAsync");
-  cuda_check(cudaStreamSynchronize(stream_), "copy_particles");
+  cuda_check(cudaStreamSynchronize(stream_), "copy_records");
   cuda_check(cudaGetLastError(), "travel gather kernel");
-  for (size_t k = 0; k < count; ++k) {
-    const TravellingParticle& t = st.host_items[k];
-    p.id[k] = t.id;
-    p.pos[k] = t.pos;
-    p.vel[k] = t.vel;
-    p.rho[k] = t.rho;
-    p.type[k] = t.type;
-    p.mk[k] = t.mk;
-    p.press[k] = tait_pressure(setup_.physics.eos, t.rho);
-    if (has_normals_) p.normal[k] = t.normal;
-    if (!boundmode_.empty()) p.boundmode[k] = t.boundmode;
-    if (verlet) {
-      p.vel_prev[k] = t.vel_prev;
-      p.rho_prev[k] = t.rho_prev;
-    }
-  }
+  std::memcpy(out.data(), st.host_items, count * sizeof(mpi::ParticleRecord));
 }
 
-namespace {
-
-// What upload() gives particle k of `p`, as a traveller.
-TravellingParticle traveller(const ParticleArrays& p, size_t k) {
-  TravellingParticle t;
-  t.pos = p.pos[k];
-  t.vel = p.vel[k];
-  t.rho = p.rho[k];
-  const bool prev = p.vel_prev.size() == p.size() && p.rho_prev.size() == p.size();
-  t.vel_prev = prev ? p.vel_prev[k] : p.vel[k];
-  t.rho_prev = prev ? p.rho_prev[k] : p.rho[k];
-  t.id = p.id[k];
-  t.mk = p.mk[k];
-  t.type = p.type[k];
-  t.boundmode = p.boundmode.size() == p.size() ? p.boundmode[k] : kBoundModeDbc;
-  return t;
-}
-
-}  // namespace
-
-void CudaBackend::remove_and_append(const std::vector<uint32_t>& remove, const ParticleArrays& owned,
-                                    const ParticleArrays& halo) {
+void CudaBackend::remove_and_append(const std::vector<uint32_t>& remove,
+                                    const std::vector<mpi::ParticleRecord>& owned,
+                                    const std::vector<mpi::ParticleRecord>& halo) {
   // The boundary particles keep their bound-list slots (and normals) only while they stay: fixed
   // walls never travel between rebalancings, which take the full exchange (upload_with_halo).
   const auto refuse_boundary = [](const char* what) {
@@ -119,8 +77,8 @@ void CudaBackend::remove_and_append(const std::vector<uint32_t>& remove, const P
          "run with --mpi-full-exchange)");
   };
   if (has_normals_)
-    for (size_t k = 0; k < owned.size(); ++k)
-      if (owned.type[k] != uint8_t(ParticleType::Fluid)) refuse_boundary("a boundary particle arrived");
+    for (const mpi::ParticleRecord& r : owned)
+      if (r.type != uint8_t(ParticleType::Fluid)) refuse_boundary("a boundary particle arrived");
   for (uint32_t i : remove)
     if (i >= n_) fail("remove_and_append: index ", i, " of ", n_, " particles");
   if (remove.size() > n_ - halo_count_)
@@ -142,12 +100,14 @@ void CudaBackend::remove_and_append(const std::vector<uint32_t>& remove, const P
   launch_exchange_keys(view(), st.dev_index, uint32_t(remove.size()), sort_keys(), boundary_removed_.as<uint32_t>(),
                        stream_);
   if (halo_count_ > 0 || !remove.empty()) sort_and_permute(1, false);
-  uint32_t boundary_removed = 0;
-  cuda_check(cudaMemcpyAsync(&boundary_removed, boundary_removed_.as<void>(), sizeof(uint32_t), cudaMemcpyDeviceToHost,
-                             stream_),
-             "cudaMemcpyAsync");
-  cuda_check(cudaStreamSynchronize(stream_), "remove_and_append");
-  if (boundary_removed > 0 && has_normals_) refuse_boundary("a boundary particle left");
+  if (has_normals_) {  // the only reason to wait for the partition here
+    uint32_t boundary_removed = 0;
+    cuda_check(cudaMemcpyAsync(&boundary_removed, boundary_removed_.as<void>(), sizeof(uint32_t),
+                               cudaMemcpyDeviceToHost, stream_),
+               "cudaMemcpyAsync");
+    cuda_check(cudaStreamSynchronize(stream_), "remove_and_append");
+    if (boundary_removed > 0) refuse_boundary("a boundary particle left");
+  }
 
   // The arrivals behind them: owned first, then the halo copies.
   n_ -= halo_count_ + uint32_t(remove.size());
@@ -157,10 +117,10 @@ void CudaBackend::remove_and_append(const std::vector<uint32_t>& remove, const P
     halo_.allocate(capacity_);
     cuda_check(cudaMemsetAsync(halo_.as<void>(), 0, capacity_, stream_), "cudaMemsetAsync");
   }
-  for (size_t k = 0; k < owned.size(); ++k) st.host_items[k] = traveller(owned, k);
-  for (size_t k = 0; k < halo.size(); ++k) st.host_items[owned.size() + k] = traveller(halo, k);
+  if (!owned.empty()) std::memcpy(st.host_items, owned.data(), owned.size() * sizeof(mpi::ParticleRecord));
+  if (!halo.empty()) std::memcpy(st.host_items + owned.size(), halo.data(), halo.size() * sizeof(mpi::ParticleRecord));
   if (arrivals)
-    cuda_check(cudaMemcpyAsync(st.dev_items, st.host_items, arrivals * sizeof(TravellingParticle),
+    cuda_check(cudaMemcpyAsync(st.dev_items, st.host_items, arrivals * sizeof(mpi::ParticleRecord),
                                cudaMemcpyHostToDevice, stream_),
                "cudaMemcpyAsync");
   n_ = kept + uint32_t(arrivals);

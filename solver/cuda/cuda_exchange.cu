@@ -46,13 +46,13 @@ __global__ void bound_slots_kernel(const uint32_t* bound_list, uint32_t count, u
   if (t < count) slot_of[bound_list[t]] = t;
 }
 
-__global__ void travel_gather_kernel(CellGrid g, DeviceParticles d, const uint32_t* slot_of, const uint32_t* index,
-                                     uint32_t count, TravellingParticle* out) {
+__global__ void travel_gather_kernel(CellGrid g, DeviceParticles d, const uint32_t* slot_of, bool verlet,
+                                     const uint32_t* index, uint32_t count, mpi::ParticleRecord* out) {
   const uint32_t k = blockIdx.x * blockDim.x + threadIdx.x;
   if (k >= count) return;
   const uint32_t i = index[k];
-  const float4 vr = d.velrho[i], pre = d.velrho_pre[i];
-  TravellingParticle t;
+  const float4 vr = d.velrho[i], pre = verlet ? d.velrho_pre[i] : vr;
+  mpi::ParticleRecord t;
   t.pos = g.wrapped(absolute_position(g, d.pos[i]));
   t.vel = Vec3f(vr.x, vr.y, vr.z);
   t.rho = vr.w;
@@ -83,13 +83,13 @@ __global__ void removed_keys_kernel(DeviceParticles d, const uint32_t* remove, u
   if (d.type[i] != uint8_t(ParticleType::Fluid)) atomicAdd(boundary_removed, 1u);
 }
 
-__global__ void travel_append_kernel(IntegrationArgs a, uint32_t first, const TravellingParticle* in, uint32_t count,
+__global__ void travel_append_kernel(IntegrationArgs a, uint32_t first, const mpi::ParticleRecord* in, uint32_t count,
                                      uint32_t owned) {
   const uint32_t k = blockIdx.x * blockDim.x + threadIdx.x;
   if (k >= count) return;
   const DeviceParticles& d = a.d;
   const uint32_t i = first + k;
-  const TravellingParticle t = in[k];
+  const mpi::ParticleRecord t = in[k];
   const float4 q = cell_position(a.grid, t.pos, t.type);
   d.id[i] = t.id;
   d.mk[i] = t.mk;
@@ -125,9 +125,9 @@ void launch_bound_slots(const uint32_t* bound_list, uint32_t count, uint32_t* sl
   if (count) bound_slots_kernel<<<blocks_for(count), kBlock, 0, s>>>(bound_list, count, slot_of);
 }
 
-void launch_travel_gather(const CellGrid& grid, const DeviceParticles& d, const uint32_t* slot_of,
-                          const uint32_t* index, uint32_t count, TravellingParticle* out, cudaStream_t s) {
-  if (count) travel_gather_kernel<<<blocks_for(count), kBlock, 0, s>>>(grid, d, slot_of, index, count, out);
+void launch_travel_gather(const CellGrid& grid, const DeviceParticles& d, const uint32_t* slot_of, bool verlet,
+                          const uint32_t* index, uint32_t count, mpi::ParticleRecord* out, cudaStream_t s) {
+  if (count) travel_gather_kernel<<<blocks_for(count), kBlock, 0, s>>>(grid, d, slot_of, verlet, index, count, out);
 }
 
 void launch_exchange_keys(const DeviceParticles& d, const uint32_t* remove, uint32_t count, uint32_t* keys,
@@ -136,7 +136,7 @@ void launch_exchange_keys(const DeviceParticles& d, const uint32_t* remove, uint
   if (count) removed_keys_kernel<<<blocks_for(count), kBlock, 0, s>>>(d, remove, count, keys, boundary_removed);
 }
 
-void launch_travel_append(const IntegrationArgs& a, uint32_t first, const TravellingParticle* in, uint32_t count,
+void launch_travel_append(const IntegrationArgs& a, uint32_t first, const mpi::ParticleRecord* in, uint32_t count,
                           uint32_t owned, cudaStream_t s) {
   if (count) travel_append_kernel<<<blocks_for(count), kBlock, 0, s>>>(a, first, in, count, owned);
 }

@@ -15,6 +15,7 @@
 #include "solver/cuda/cell_position.h"
 #include "solver/cuda/device_memory.h"
 #include "solver/halo_state.h"
+#include "solver/mpi/particle_record.h"
 #include "solver/physics/boundmode.h"
 #include "solver/physics/cell_grid.h"
 #include "solver/physics/health.h"
@@ -183,16 +184,6 @@ void launch_halo_scatter(const CellGrid& grid, const DeviceParticles& d, float m
 void launch_owned_displacement(const CellGrid& grid, const DeviceParticles& d, int axis,
                                unsigned long long* out_bits, cudaStream_t s);
 
-// The in-place exchange (cuda_exchange.cu): one particle as it travels to another rank, with what
-// download() gives of it.
-struct TravellingParticle {
-  Vec3d pos;                    // wrapped into the period on periodic axes, as download() gives it
-  Vec3f vel, vel_prev, normal;  // vel_prev, rho_prev: (v, rho) of velrho_pre; normal: zero where none
-  float rho = 0, rho_prev = 0;
-  uint32_t id = 0;
-  uint16_t mk = 0;
-  uint8_t type = 0, boundmode = 0;
-};
 // index[k], k < *count: the owned particles whose coordinate along `axis` does not lie strictly
 // inside (lo, hi), in index order; coords[k]: that coordinate. index and coords hold d.n entries;
 // temp: the selection's scratch, grown as needed.
@@ -200,16 +191,20 @@ void launch_near_faces(const CellGrid& grid, const DeviceParticles& d, int axis,
                        double* coords, uint32_t* count, DeviceBlock& temp, cudaStream_t s);
 // slot_of[bound_list[t]] = t, t < count (the other entries untouched).
 void launch_bound_slots(const uint32_t* bound_list, uint32_t count, uint32_t* slot_of, cudaStream_t s);
-// out[k] = particle index[k]; slot_of (null where the case has no normals) gives its normal's slot.
-void launch_travel_gather(const CellGrid& grid, const DeviceParticles& d, const uint32_t* slot_of,
-                          const uint32_t* index, uint32_t count, TravellingParticle* out, cudaStream_t s);
+// The in-place exchange (cuda_exchange.cu) sends particles as the ranks' records: out[k] = particle
+// index[k], its position wrapped into the period on periodic axes (as download() gives it), its
+// normal zero where none, (vel_prev, rho_prev) velrho_pre's with Verlet and (vel, rho) otherwise,
+// as a record packed from download() has them, the pressure 0 (the receiver computes it);
+// slot_of (null where the case has no normals) gives its normal's slot.
+void launch_travel_gather(const CellGrid& grid, const DeviceParticles& d, const uint32_t* slot_of, bool verlet,
+                          const uint32_t* index, uint32_t count, mpi::ParticleRecord* out, cudaStream_t s);
 // The stable partition's keys: keys[i] = 1 for a halo copy or a particle remove[k], else 0;
 // *boundary_removed counts the removed particles that are not fluid.
 void launch_exchange_keys(const DeviceParticles& d, const uint32_t* remove, uint32_t count, uint32_t* keys,
                           uint32_t* boundary_removed, cudaStream_t s);
 // Particle first + k takes in[k] (k < count), set up as upload() sets up a particle: a halo copy
 // from k = owned on.
-void launch_travel_append(const IntegrationArgs& a, uint32_t first, const TravellingParticle* in, uint32_t count,
+void launch_travel_append(const IntegrationArgs& a, uint32_t first, const mpi::ParticleRecord* in, uint32_t count,
                           uint32_t owned, cudaStream_t s);
 
 // --- integration (cuda_integrate.cu) ----------------------------------------------------

@@ -379,26 +379,31 @@ class DistributedBackend final : public Backend {
     }
     migrated_ += removed.size();
     std::vector<std::vector<ParticleRecord>> send(static_cast<size_t>(ranks_));
-    for (int q = 0; q < ranks_; ++q) records_of(leave[size_t(q)], send[size_t(q)]);
+    records_by_rank(leave, send);
     const std::vector<std::vector<ParticleRecord>> arrived = timed_all_to_all(send);
 
     // Halo: the particles that stayed and those that arrived, within halo_width_ of another slab.
+    records_by_rank(halo, send);
     send_ids_.assign(size_t(ranks_), {});
-    for (int q = 0; q < ranks_; ++q) {
-      records_of(halo[size_t(q)], send[size_t(q)]);
+    for (int q = 0; q < ranks_; ++q)
       for (const ParticleRecord& r : send[size_t(q)]) send_ids_[size_t(q)].push_back(r.id);
-    }
-    ParticleArrays owned = empty_arrays(layout_, 0);
+    std::vector<ParticleRecord> owned;
     for (const auto& from : arrived)
       for (const ParticleRecord& r : from) {
-        append(owned, r, layout_);
+        owned.push_back(r);
         for_each_halo_rank(r.pos, [&](int q) {
           send[size_t(q)].push_back(r);
           send_ids_[size_t(q)].push_back(r.id);
         });
       }
-    ParticleArrays copies = empty_arrays(layout_, 0);
-    append_halo(timed_all_to_all(send), copies);
+    const std::vector<std::vector<ParticleRecord>> got = timed_all_to_all(send);
+    std::vector<ParticleRecord> copies;
+    recv_ids_.assign(size_t(ranks_), {});
+    for (int q = 0; q < ranks_; ++q)
+      for (const ParticleRecord& r : got[size_t(q)]) {
+        copies.push_back(r);
+        recv_ids_[size_t(q)].push_back(r.id);
+      }
     in_backend([&] { inner_->remove_and_append(removed, owned, copies); });
   }
 
@@ -414,13 +419,16 @@ class DistributedBackend final : public Backend {
     for_each_halo_rank_of(axis_value(pos, axis_), fn);
   }
 
-  // out: the records of the backend's particles index[k].
-  void records_of(const std::vector<uint32_t>& index, std::vector<ParticleRecord>& out) {
-    out.clear();
-    if (index.empty()) return;
-    in_backend([&] { inner_->copy_particles(index, travel_); });
-    out.resize(travel_.size());
-    for (size_t i = 0; i < travel_.size(); ++i) out[i] = pack(travel_, i);
+  // out[q]: the records of the backend's particles lists[q], in that order (one backend call).
+  void records_by_rank(const std::vector<std::vector<uint32_t>>& lists, std::vector<std::vector<ParticleRecord>>& out) {
+    index_.clear();
+    for (const auto& l : lists) index_.insert(index_.end(), l.begin(), l.end());
+    if (!index_.empty()) in_backend([&] { inner_->copy_records(index_, records_); });
+    size_t at = 0;
+    for (size_t q = 0; q < lists.size(); ++q) {
+      out[q].assign(records_.begin() + std::ptrdiff_t(at), records_.begin() + std::ptrdiff_t(at + lists[q].size()));
+      at += lists[q].size();
+    }
   }
 
   // Appends the halo copies each rank sent (got[q]) to `p` and records their ids (recv_ids_).
@@ -581,7 +589,7 @@ class DistributedBackend final : public Backend {
   std::vector<uint32_t> index_;   // scratch of the refresh and of exchange_in_place
   std::vector<HaloState> states_;
   std::vector<double> coord_;     // exchange_in_place's scratch
-  ParticleArrays travel_;         // records_of's scratch
+  std::vector<ParticleRecord> records_;  // records_by_rank's scratch
   bool in_place_ = false;
   uint64_t migrated_ = 0;
   ExchangeStats stats_;

@@ -134,8 +134,8 @@ TEST_P(HaloBackends, CopiesAreNeighboursOnly) {
 }
 
 // The in-place exchange's candidates (owned_near_faces): the owned particles outside a band along
-// x, in index order, with their coordinates, against a brute force over the owned particles' own
-// copies (copy_particles), after a sort has put them in cell order.
+// x, in index order, with their coordinates, against a brute force over the owned particles'
+// records (copy_records), after a sort has put them in cell order.
 TEST_P(HaloBackends, NearFacesAreTheOwnedOutsideTheBand) {
   b_->build_neighbours();
   std::vector<uint32_t> owned;
@@ -143,17 +143,36 @@ TEST_P(HaloBackends, NearFacesAreTheOwnedOutsideTheBand) {
   for (size_t i = 0; i < cur.size(); ++i)
     if (!halo_ids_.count(cur[i])) owned.push_back(uint32_t(i));
   ASSERT_EQ(owned.size(), s_.owned);
-  ParticleArrays copies;
-  b_->copy_particles(owned, copies);
+  std::vector<mpi::ParticleRecord> copies;
+  b_->copy_records(owned, copies);
   ASSERT_EQ(copies.size(), owned.size());
+  // The records are what download() gives (Symplectic: the previous state is the current one).
+  ParticleArrays down;
+  b_->download(down);
+  std::unordered_map<uint32_t, size_t> at;
+  for (size_t k = 0; k < down.size(); ++k) at[down.id[k]] = k;
+  for (size_t k = 0; k < copies.size(); ++k) {
+    const mpi::ParticleRecord& r = copies[k];
+    ASSERT_EQ(r.id, cur[owned[k]]);
+    ASSERT_TRUE(at.count(r.id)) << "id " << r.id;
+    const size_t d = at[r.id];
+    EXPECT_EQ(r.pos, down.pos[d]);
+    EXPECT_EQ(r.vel, down.vel[d]);
+    EXPECT_EQ(r.rho, down.rho[d]);
+    EXPECT_EQ(r.type, down.type[d]);
+    EXPECT_EQ(r.mk, down.mk[d]);
+    EXPECT_EQ(r.vel_prev, r.vel);
+    EXPECT_EQ(r.rho_prev, r.rho);
+    EXPECT_EQ(r.press, 0.f);
+  }
   double lo = 1e300, hi = -1e300;
-  for (const Vec3d& x : copies.pos) lo = std::min(lo, x.x), hi = std::max(hi, x.x);
+  for (const mpi::ParticleRecord& r : copies) lo = std::min(lo, r.pos.x), hi = std::max(hi, r.pos.x);
   const double band_lo = lo + 0.3 * (hi - lo), band_hi = lo + 0.7 * (hi - lo);
   for (const auto& [a, b] : {std::pair{band_lo, band_hi}, std::pair{band_lo, band_lo}}) {
     std::vector<uint32_t> want_index;
     std::vector<double> want_x;
     for (size_t k = 0; k < owned.size(); ++k)
-      if (!(a < copies.pos[k].x && copies.pos[k].x < b)) want_index.push_back(owned[k]), want_x.push_back(copies.pos[k].x);
+      if (!(a < copies[k].pos.x && copies[k].pos.x < b)) want_index.push_back(owned[k]), want_x.push_back(copies[k].pos.x);
     std::vector<uint32_t> index;
     std::vector<double> x;
     b_->owned_near_faces(0, a, b, index, x);

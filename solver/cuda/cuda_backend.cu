@@ -356,13 +356,17 @@ static size_t sort_storage_bytes(uint32_t n, int bits, cudaStream_t s) {
   return bytes;
 }
 
+size_t CudaBackend::sort_scratch_bytes(size_t n) const {
+  return std::max(sort_storage_bytes(uint32_t(n), cell_bits_, stream_), sort_storage_bytes(uint32_t(n), 1, stream_));
+}
+
 void CudaBackend::check_upload_memory(const ParticleArrays& p, bool halo) const {
   const size_t n = p.size();
   size_t bound = 0;
   if (p.normal.size() == n)
     for (size_t i = 0; i < n; ++i) bound += p.type[i] != uint8_t(ParticleType::Fluid);
   const BoundModel model = setup_.physics.bound;
-  const size_t sort = std::max(sort_storage_bytes(uint32_t(n), cell_bits_, stream_), sort_storage_bytes(uint32_t(n), 1, stream_));
+  const size_t sort = sort_scratch_bytes(n);
   const size_t need = upload_bytes(n, bound, wall_has_boundmode(model), wall_has_tangential(model),
                                    setup_.physics.sps, list_on_, halo, sort) +
                       floating_.upload_bytes(p);
@@ -471,16 +475,7 @@ void CudaBackend::upload_particles(const ParticleArrays& p, size_t owned_count) 
     halo_.release();
   }
   cuda_check(cudaMemset(scalars_.as<void>(), 0, sizeof(DeviceScalars)), "cudaMemset");
-  size_t bytes_cells = 0, bytes_flags = 0;
-  for (int pass = 0; pass < 2; ++pass) {
-    size_t& bytes = pass == 0 ? bytes_cells : bytes_flags;
-    uint32_t* k = sort_keys();
-    cub::DoubleBuffer<uint32_t> keys(k, k + n), values(k + 2 * n, k + 3 * n);
-    cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, bytes, keys, values, int(n), 0, pass == 0 ? cell_bits_ : 1,
-                                               stream_),
-               "cub::DeviceRadixSort::SortPairs (size query)");
-  }
-  sort_temp_.allocate(std::max<size_t>(std::max(bytes_cells, bytes_flags), 1));
+  sort_temp_.allocate(std::max<size_t>(sort_scratch_bytes(n), 1));
 
   staging_.allocate(staging_layout(n, has_normals_ ? bound_count_ : 0, setup_.algorithm == StepAlgorithm::Verlet,
                                    !boundmode_.empty(), has_normals_, !halo_.empty())
@@ -522,7 +517,7 @@ void CudaBackend::reserve_particles(size_t count) {
   grow(acedrho_, 16, false);  // dead between an interaction's readers and the next one (see sort_and_permute)
   grow(order_, 4, false);
   if (list_on_) grow(list_count_, 4, false);
-  const size_t sort = std::max(sort_storage_bytes(uint32_t(cap), cell_bits_, stream_), sort_storage_bytes(uint32_t(cap), 1, stream_));
+  const size_t sort = sort_scratch_bytes(cap);
   if (sort > sort_temp_.bytes()) sort_temp_.allocate(sort);
   capacity_ = uint32_t(cap);
 }

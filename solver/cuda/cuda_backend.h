@@ -131,6 +131,8 @@ class CudaBackend final : public HaloBackend {
   // stage's reductions zeroed first), then the sync and the reductions' read-back.
   void launch_interaction_part(const SlabInterior* band, bool inside, bool clear);
   InteractionResult finish_interaction();
+  // CUB's scratch for either sort of n particles (by cell, cell_bits_ bits; by flag, 1 bit).
+  size_t sort_scratch_bytes(size_t n) const;
   // Sorts the keys in sort_keys() (end_bit bits), then (with_cell_starts) computes the cell
   // starts, then reorders every particle array by the sorted order. Its 16 bytes a particle of
   // keys and values (each double-buffered for CUB), and after the sort the scratch of the

@@ -473,8 +473,10 @@ class DistributedBackend final : public Backend {
 
   // The halo refresh's indices in the backend's order, from the step's halo lists and the id map:
   // the states sent (the particles still held), whether some were collected since the exchange,
-  // the copies that take the states received, and whether every one of them is still held. In
-  // the usual case (nothing collected) the refresh reads into and writes from MPI's buffers whole.
+  // the copies that take the states received, and whether every one of them is still held. With
+  // nothing collected the refresh reads into and writes from MPI's buffers whole: the integrators
+  // collect (Simulation's flagged hook) only after a step's last refresh, so that is every refresh
+  // so far; the other branches keep a refresh right should a collection come between.
   void plan_refresh() {
     refresh_send_counts_.assign(size_t(ranks_), 0);
     refresh_recv_counts_.assign(size_t(ranks_), 0);

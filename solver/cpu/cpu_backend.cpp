@@ -177,23 +177,14 @@ void CpuBackend::copy_particles(const std::vector<uint32_t>& index, ParticleArra
 }
 
 void CpuBackend::copy_records(const std::vector<uint32_t>& index, std::vector<mpi::ParticleRecord>& out) {
-  const bool verlet = setup_.algorithm == StepAlgorithm::Verlet;
-  out.resize(index.size());
-  for (size_t k = 0; k < index.size(); ++k) {
-    const size_t i = index[k];
+  for (uint32_t i : index)
     if (i >= id_.size()) fail("copy_records: index ", i, " of ", id_.size(), " particles");
-    mpi::ParticleRecord& r = out[k];
-    r = mpi::ParticleRecord{};
-    r.pos = pos_[i];
-    r.vel = vel_[i];
-    r.rho = rho_[i];
-    r.id = id_[i];
-    r.mk = mk_[i];
-    r.type = type_[i];
-    if (!normal_.empty()) r.normal = normal_[i];
-    if (!boundmode_.empty()) r.boundmode = boundmode_[i];
-    r.vel_prev = verlet ? vel_pre_[i] : r.vel;
-    r.rho_prev = verlet ? rho_pre_[i] : r.rho;
+  ParticleArrays p;
+  copy_particles(index, p);
+  out.resize(p.size());
+  for (size_t k = 0; k < p.size(); ++k) {
+    out[k] = mpi::pack(p, k);
+    out[k].press = 0;  // the receiver computes it
   }
 }
 

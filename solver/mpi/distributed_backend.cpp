@@ -31,7 +31,7 @@ static_assert(std::is_trivially_copyable_v<ExcludedParticle>);
 static_assert(std::is_trivially_copyable_v<ParticleRecord>);
 static_assert(std::is_trivially_copyable_v<HaloState>);
 
-// Where a rank's exchange time goes (solve's summary, ExchangeStats::phase_seconds).
+// Where a rank's exchange time goes (solve's summary line "exchange time", ExchangeStats).
 enum class ExchangePhase { Exchange, IdMap, Refresh, Counts, Gathers, Count };
 
 class DistributedBackend final : public Backend {
@@ -499,7 +499,7 @@ class DistributedBackend final : public Backend {
   // The halo refresh (same lists as the step's halo exchange, so the counts are known): the halo
   // copies take their owners' state. begin_refresh() makes one bulk read of every state sent and
   // posts the exchange; finish_refresh() waits for it and makes one bulk write of every state
-  // received, with the ids' indices as they are then (a sort may come in between).
+  // received, at the indices plan_refresh() found at the last id map (every sort is followed by one).
   // before_interaction: no pass but the interaction reads the halo before it (so it may be deferred).
   void begin_refresh(bool before_interaction) {
     const Timed timed(*this, ExchangePhase::Refresh);

@@ -96,6 +96,7 @@ struct ExchangeStats {
   // Each step's exchange: in place (only the migrants and the halo travel) or full (every owned
   // particle downloaded and uploaded); rebalancing: the full ones that moved the slab cuts.
   uint64_t incremental = 0, full = 0, rebalancing = 0;
+  uint64_t kept = 0;  // steps with no exchange: the halo lists kept, the halo refreshed instead
   uint64_t migrated = 0;  // particles that changed rank in the steps' exchanges, over all ranks
   // The halo refreshes a rank made; those that precede an interaction with no other pass reading
   // the halo in between (deferrable); those deferred (still in flight when interact() began: the

@@ -122,6 +122,11 @@ int main(int argc, char** argv) {
                "under mpirun: every halo refresh finishes before the pass that follows it, instead of staying in "
                "flight while the interaction computes the particles no halo copy can reach (the default where the "
                "pass allows it; for comparisons)");
+  app.add_flag("--mpi-exchange-every-step", opt.mpi_exchange_every_step,
+               "under mpirun: the migration and the halo exchange at every step, instead of keeping the halo lists "
+               "(with a margin of h) while no particle can have moved h/2 since the last exchange and refreshing "
+               "the halo in the steps between (the default with the in-place exchange and the Symplectic scheme; "
+               "for comparisons)");
   app.add_flag("--quiet", opt.quiet, "no progress line or summary");
   try {
     app.parse(argc, argv);

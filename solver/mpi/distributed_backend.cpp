@@ -36,9 +36,10 @@ enum class ExchangePhase { Exchange, IdMap, Refresh, Counts, Gathers, Count };
 
 class DistributedBackend final : public Backend {
  public:
-  DistributedBackend(std::vector<double> fixed_cuts, DeviceKind kind, bool announce, bool full_exchange, bool overlap)
+  DistributedBackend(std::vector<double> fixed_cuts, DeviceKind kind, bool announce, bool full_exchange, bool overlap,
+                     bool keep_halo)
       : rank_(world_rank()), ranks_(world_size()), cuts_(std::move(fixed_cuts)), fixed_(!cuts_.empty()),
-        overlap_(overlap) {
+        overlap_(overlap), keep_halo_requested_(keep_halo) {
     if (fixed_ && int(cuts_.size()) != ranks_ - 1)
       fail("--slab-cuts: expected ", ranks_ - 1, " cuts for ", ranks_, " ranks, got ", cuts_.size());
     if (fixed_ && !std::is_sorted(cuts_.begin(), cuts_.end()))
@@ -79,6 +80,8 @@ class DistributedBackend final : public Backend {
            "the particles; use auto or off (docs/DESIGN.md section 7.8)");
     mine.neighbour_list = NeighbourListMode::Off;
     inner_->setup(mine);
+    // The Symplectic scheme's x^n (pos_pre) measures each step's displacement; Verlet exchanges every step.
+    keep_halo_ = keep_halo_requested_ && in_place_ && s.algorithm == StepAlgorithm::Symplectic;
   }
 
   void upload(const ParticleArrays& p) override {
@@ -110,7 +113,7 @@ class DistributedBackend final : public Backend {
     if (ph.periodic_incs.axis >= 0 && axis_value(ph.periodic_incs.inc, axis_) != 0)
       fail("several MPI ranks: not supported yet: a periodic increment (", "XYZ"[ph.periodic_incs.axis],
            "PeriodicInc", "XYZ"[axis_], ") along the slab axis ", "xyz"[axis_], "; run on one rank");
-    margin_ = 0.5 * double(ph.h);
+    margin_ = keep_halo_ ? double(ph.h) : 0.5 * double(ph.h);
     halo_width_ = 2.0 * double(ph.h) + ghost + margin_;
     // A first share by index; the exchange sends each particle to its slab.
     ParticleArrays mine = empty_arrays(layout_, p.size() / size_t(ranks_) + 1);
@@ -135,13 +138,28 @@ class DistributedBackend final : public Backend {
   size_t size() const override { return global_count_; }
 
   void build_neighbours() override {
+    // The last step's largest displacement along the slab axis (x^{n+1} - x^n, before anything
+    // moves the particles), added to the bound of the drift since the last exchange.
+    const double step = keep_halo_ ? global_owned_displacement() : 0;
+    drift_ += step;
     // Flagged particles leave before the download (which drops them); they are reported with
     // the interaction's flagged count, as on one rank.
     inner_->collect_excluded(pending_);
     const uint64_t migrated = migrated_;
     if (in_place_ && !rebalance_due(inner_->size(), false)) {
-      exchange_in_place();
-      ++stats_.incremental;
+      // The halo lists hold while no particle can have drifted m/2 since the exchange; the coming
+      // step (its predictor moves about step / 2) is allowed twice the last one's displacement.
+      if (keep_halo_ && exchanged_ && drift_ + 2 * step <= 0.5 * margin_) {
+        map_ids();  // the collection may have moved particles (halo copies too)
+        begin_refresh(false);  // the halo copies at their owners' x^{n+1} before the sort
+        finish_refresh();
+        ++stats_.kept;
+      } else {
+        exchange_in_place();
+        ++stats_.incremental;
+        drift_ = 0;
+      }
+      exchanged_ = true;
     } else {
       ParticleArrays mine;
       {
@@ -153,6 +171,7 @@ class DistributedBackend final : public Backend {
       stats_.rebalancing += rebalance;
       redistribute(mine, rebalance);
       ++stats_.full;
+      drift_ = 0;
     }
     stats_.migrated += migrated_ - migrated;
     inner_->build_neighbours();
@@ -474,9 +493,9 @@ class DistributedBackend final : public Backend {
   // The halo refresh's indices in the backend's order, from the step's halo lists and the id map:
   // the states sent (the particles still held), whether some were collected since the exchange,
   // the copies that take the states received, and whether every one of them is still held. With
-  // nothing collected the refresh reads into and writes from MPI's buffers whole: the integrators
-  // collect (Simulation's flagged hook) only after a step's last refresh, so that is every refresh
-  // so far; the other branches keep a refresh right should a collection come between.
+  // nothing collected the refresh reads into and writes from MPI's buffers whole. A collection comes
+  // between where the halo lists are kept over steps (build_neighbours collects, then refreshes):
+  // an owner gone sends a gone state, a copy gone takes nothing (tests/mpi: ExclusionsCountedOverRanks).
   void plan_refresh() {
     refresh_send_counts_.assign(size_t(ranks_), 0);
     refresh_recv_counts_.assign(size_t(ranks_), 0);
@@ -561,13 +580,19 @@ class DistributedBackend final : public Backend {
   // axis (never periodic) more than half the halo's margin since the step's start (the CFL
   // condition keeps it near 0.01 h).
   void check_drift() {
+    const double g = global_owned_displacement();
+    if (drift_ + g > 0.5 * margin_)
+      fail("several MPI ranks: the particles may have moved ", drift_ + g, " m along the slab axis since the last "
+           "exchange (", g, " m in this half step), more than the halo's margin allows (", 0.5 * margin_,
+           " m); the time step is too large for this case (CFL)");
+  }
+  // The largest |x_axis - x^n_axis| of the owned particles over every rank.
+  double global_owned_displacement() {
     const Timed timed(*this, ExchangePhase::Counts);
     double d = inner_->max_owned_displacement(axis_);
     double g = 0;
     MPI_Allreduce(&d, &g, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    if (g > 0.5 * margin_)
-      fail("several MPI ranks: a particle moved ", g, " m in half a time step, more than the halo's margin "
-           "allows (", 0.5 * margin_, " m = h/4); the time step is too large for this case (CFL)");
+    return g;
   }
 
   const int rank_, ranks_;
@@ -600,6 +625,12 @@ class DistributedBackend final : public Backend {
   double phase_time_[int(ExchangePhase::Count)] = {};
   double exchange_backend_time_ = 0, exchange_all_to_all_time_ = 0, inner_transfer_in_phases_ = 0;
   const bool overlap_;  // the refreshes before an interaction overlap it (solve --mpi-no-overlap: not)
+  // The halo lists kept over steps (solve --mpi-exchange-every-step: not): asked, and where it applies
+  // (in place, Symplectic); drift_: the bound on any owned particle's displacement along the slab
+  // axis since the last exchange (a sum of each step's largest); exchanged_: one step's exchange made.
+  const bool keep_halo_requested_;
+  bool keep_halo_ = false, exchanged_ = false;
+  double drift_ = 0;
   KnownCountsAllToAll<HaloState> refresh_;
   const std::function<void()> progress_ = [this] { refresh_.progress(); };
   // [1]: the refreshes before an interaction (begin_refresh), [0]: the others; deferred_: into interact().
@@ -613,8 +644,9 @@ class DistributedBackend final : public Backend {
 }  // namespace
 
 std::unique_ptr<Backend> make_distributed_backend(std::vector<double> fixed_cuts, DeviceKind kind, bool announce,
-                                                  bool full_exchange, bool overlap) {
-  return std::make_unique<DistributedBackend>(std::move(fixed_cuts), kind, announce, full_exchange, overlap);
+                                                  bool full_exchange, bool overlap, bool keep_halo) {
+  return std::make_unique<DistributedBackend>(std::move(fixed_cuts), kind, announce, full_exchange, overlap,
+                                              keep_halo);
 }
 
 }  // namespace sph::mpi

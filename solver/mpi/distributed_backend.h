@@ -18,7 +18,10 @@ namespace sph::mpi {
 // owned particle, also where the backend could exchange in place (HaloBackend::exchanges_in_place).
 // `overlap` (solve --mpi-no-overlap: false): a halo refresh that precedes an interaction stays in
 // flight while the backend computes the particles no halo copy can reach (HaloBackend::interact_interior).
+// `keep_halo` (solve --mpi-exchange-every-step: false): with the in-place exchange and the Symplectic
+// scheme, the halo lists are kept over steps (margin h instead of h/2) while no particle can have
+// drifted half the margin since the last exchange; a step that keeps them refreshes the halo instead.
 std::unique_ptr<Backend> make_distributed_backend(std::vector<double> fixed_cuts, DeviceKind kind, bool announce,
-                                                  bool full_exchange, bool overlap);
+                                                  bool full_exchange, bool overlap, bool keep_halo);
 
 }  // namespace sph::mpi

@@ -41,6 +41,7 @@ struct RunOptions {
   std::vector<double> slab_cuts;
   bool mpi_full_exchange = false;  // every step's exchange moves every owned particle (not in place)
   bool mpi_no_overlap = false;     // every halo refresh finishes before the pass that follows it
+  bool mpi_exchange_every_step = false;  // no halo lists kept over steps: an exchange at every step
   // Tests only: called after each step (its number) and before its health check, e.g. to put a
   // bad value into the backend's state.
   std::function<void(uint64_t step, Backend& backend)> after_step;

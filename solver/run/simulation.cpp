@@ -176,6 +176,8 @@ void check_probe_options(const RunOptions& opt) {
   if (mpi::world_size() == 1 && !opt.slab_cuts.empty()) fail("--slab-cuts: only for a run on several MPI ranks");
   if (mpi::world_size() == 1 && opt.mpi_full_exchange) fail("--mpi-full-exchange: only for a run on several MPI ranks");
   if (mpi::world_size() == 1 && opt.mpi_no_overlap) fail("--mpi-no-overlap: only for a run on several MPI ranks");
+  if (mpi::world_size() == 1 && opt.mpi_exchange_every_step)
+    fail("--mpi-exchange-every-step: only for a run on several MPI ranks");
 }
 
 // ---- Set up.
@@ -276,7 +278,8 @@ std::unique_ptr<Backend> set_up_backend(const RunOptions& opt, const CaseDescrip
   std::unique_ptr<Backend> b;
   if (mpi::world_size() > 1) {
 #if defined(SPH_HAVE_MPI)
-    b = mpi::make_distributed_backend(opt.slab_cuts, kind, opt.rank_lines, opt.mpi_full_exchange, !opt.mpi_no_overlap);
+    b = mpi::make_distributed_backend(opt.slab_cuts, kind, opt.rank_lines, opt.mpi_full_exchange, !opt.mpi_no_overlap,
+                                      !opt.mpi_exchange_every_step);
 #endif
   } else {
     b = make_backend(kind);
@@ -569,9 +572,10 @@ RunSummary Run::summary(uint64_t step0) const {
                   double(nl.steps) / double(nl.rebuilds), nl.mean_entries, nl.max_entries, double(nl.bytes) / 1e6,
                   nl.particles ? double(nl.bytes) / double(nl.particles) : 0.0);
     if (ex.used) {
-      std::printf("solve: exchanges: %llu incremental, %llu full (%llu rebalancing); %llu particles migrated\n",
+      std::printf("solve: exchanges: %llu incremental, %llu full (%llu rebalancing); %llu particles migrated; %llu "
+                  "steps kept the halo lists (refreshed them instead)\n",
                   (unsigned long long)ex.incremental, (unsigned long long)ex.full, (unsigned long long)ex.rebalancing,
-                  (unsigned long long)ex.migrated);
+                  (unsigned long long)ex.migrated, (unsigned long long)ex.kept);
       std::printf("solve: halo refreshes: %llu a rank, %llu before an interaction, %llu deferred into it (%.1f %% of "
                   "the owned particles computed meanwhile); waits (means over the ranks): %.4f s for those before an "
                   "interaction, %.4f s for the others, %.4f s in the interaction's reductions\n",

@@ -185,8 +185,8 @@ Exchanges exchanges_of(const std::string& out) {
   const std::string line = summary_line(out, "solve: exchanges: ");
   Exchanges e;
   e.found = std::sscanf(line.c_str(), "solve: exchanges: %llu incremental, %llu full (%llu rebalancing); %llu "
-                                      "particles migrated",
-                        &e.incremental, &e.full, &e.rebalancing, &e.migrated) == 4;
+                                      "particles migrated; %llu steps kept the halo lists",
+                        &e.incremental, &e.full, &e.rebalancing, &e.migrated, &e.kept) == 5;
   if (!e.found) ADD_FAILURE() << out << ".log: cannot read '" << line << "'";
   // Where the time went: the two parts of the steps' exchanges lie inside it (each figure printed
   // to 0.1 ms, hence the 0.2 ms of rounding).
@@ -241,7 +241,7 @@ ExchangeRuns in_place_and_full(const std::string& name, const bench::TankCaseSpe
 void expect_in_place_equals_full_at_cut(const std::string& name, const std::string& device) {
   const double cut = 0.489;
   const auto [in_place, full, crossed, paths] =
-      in_place_and_full(name, tank2d(0.4), {}, 2, "--slab-cuts 0.489", device, cut);
+      in_place_and_full(name, tank2d(0.4), {}, 2, "--slab-cuts 0.489 --mpi-exchange-every-step", device, cut);
   EXPECT_EQ(paths.dx, 0.0);
   EXPECT_EQ(paths.dv, 0.0);
   EXPECT_EQ(paths.drho, 0.0);
@@ -259,16 +259,19 @@ void expect_in_place_equals_full_at_cut(const std::string& name, const std::stri
 
 void expect_full_only_when_rebalancing(const std::string& name, const bench::TankCaseSpec& s, const CaseOptions& o,
                                        int ranks, const std::string& device) {
-  const auto [in_place, full, crossed, paths] = in_place_and_full(name, s, o, ranks, "", device);
+  // Every step exchanges (with the halo lists kept no particle changes ranks in these 200 steps).
+  const auto [in_place, full, crossed, paths] = in_place_and_full(name, s, o, ranks, "--mpi-exchange-every-step", device);
   EXPECT_GE(in_place.rebalancing, 1u);
   EXPECT_EQ(in_place.full, in_place.rebalancing);
   EXPECT_EQ(in_place.incremental + in_place.full, unsigned(kSteps));
+  EXPECT_EQ(in_place.kept, 0u);
   EXPECT_EQ(full.full, unsigned(kSteps));
+  EXPECT_EQ(full.kept, 0u);
   EXPECT_GE(full.rebalancing, 1u);
-  std::printf("%s: in place %llu incremental, %llu full (%llu rebalancing), %llu migrated; full "
+  std::printf("%s: in place %llu incremental, %llu full (%llu rebalancing), %llu kept, %llu migrated; full "
               "path %llu rebalancing, %llu migrated\n",
-              name.c_str(), in_place.incremental, in_place.full, in_place.rebalancing, in_place.migrated,
-              full.rebalancing, full.migrated);
+              name.c_str(), in_place.incremental, in_place.full, in_place.rebalancing, in_place.kept,
+              in_place.migrated, full.rebalancing, full.migrated);
 }
 
 }  // namespace sph::mpi_test

@@ -93,7 +93,7 @@ std::pair<ParticleFile, ParticleFile> expect_ranks_match(const std::string& name
 // What solve's summary line "solve: exchanges: N incremental, M full (R rebalancing); K particles
 // migrated" of OUT.log says (a run without --quiet).
 struct Exchanges {
-  unsigned long long incremental = 0, full = 0, rebalancing = 0, migrated = 0;
+  unsigned long long incremental = 0, full = 0, rebalancing = 0, migrated = 0, kept = 0;
   bool found = false;
 };
 Exchanges exchanges_of(const std::string& out);

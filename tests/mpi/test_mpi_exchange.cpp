@@ -60,11 +60,16 @@ TEST_F(MpiExchange, IdsConservedOverManyMigrations) {
   }
   EXPECT_GE(snapshots, 6);  // t = 0, 0.05, ..., 0.25 s and the final state
   const Exchanges ex = exchanges_of(out);
-  EXPECT_EQ(ex.incremental + ex.full, unsigned(kLongSteps));
+  EXPECT_EQ(ex.incremental + ex.full + ex.kept, unsigned(kLongSteps));
+  // The halo lists are kept over most steps, and the drift still brings exchanges (19 in place and 3
+  // full, 1978 kept, when measured).
+  EXPECT_GT(ex.kept, ex.incremental + ex.full);
+  EXPECT_GT(ex.incremental, 0u);
   EXPECT_EQ(ex.full, ex.rebalancing);
   EXPECT_GT(ex.migrated, 100u);  // 291 when measured
-  std::printf("exchange_long_2d: %d snapshots, %llu incremental, %llu full (%llu rebalancing), %llu migrated\n",
-              snapshots, ex.incremental, ex.full, ex.rebalancing, ex.migrated);
+  std::printf("exchange_long_2d: %d snapshots, %llu incremental, %llu full (%llu rebalancing), %llu kept, %llu "
+              "migrated\n",
+              snapshots, ex.incremental, ex.full, ex.rebalancing, ex.kept, ex.migrated);
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ TEST_F(MpiGpuRanks, FullOnlyWhenRebalancing) {
 // 48 migrants on the CPU), within the bound of the full path and of one rank.
 TEST_F(MpiGpuRanks, InPlace3dNewMdbc) {
   const auto [in_place, full, crossed, paths] = in_place_and_full("gpu_exchange_3d_mdbc", tank3d(), {.mdbc = true}, 2, "", kGpuRun);
-  EXPECT_EQ(in_place.incremental + in_place.full, unsigned(kSteps));
+  EXPECT_EQ(in_place.incremental + in_place.full + in_place.kept, unsigned(kSteps));
   EXPECT_EQ(in_place.full, in_place.rebalancing);
   EXPECT_GT(in_place.migrated, 0u);
   std::printf("gpu_exchange_3d_mdbc: in place %llu incremental, %llu full, %llu migrated\n", in_place.incremental,

@@ -26,6 +26,7 @@ using MpiOverlap = CpuRanksTest;
 
 struct Refreshes {
   unsigned long long refreshes = 0, before_interaction = 0, deferred = 0;
+  unsigned long long kept = 0;  // steps that kept the halo lists: one refresh more each, before the sort
   double interior_percent = 0, wait = 0;  // wait: for those before an interaction
 };
 
@@ -38,6 +39,7 @@ Refreshes refreshes_of(const std::string& out) {
                                "%lf s",
                                &r.refreshes, &r.before_interaction, &r.deferred, &r.interior_percent, &r.wait);
   if (read != 5) ADD_FAILURE() << out << ".log: cannot read '" << line << "'";
+  r.kept = exchanges_of(out).kept;
   return r;
 }
 
@@ -79,10 +81,11 @@ TEST_F(MpiOverlap, DeferredRefreshIsBitwiseTheBlockingOne) {
   const std::string plain = make_case(dir, tank2d(0.4), {.mdbc = true}, false);
   for (const auto& [ranks, extra] : {std::pair{2, ""}, std::pair{4, ""}, std::pair{2, "--slab-cuts 0"}}) {
     const auto [on, off] = expect_overlap_bitwise(plain, dir, ranks, extra);
-    EXPECT_EQ(on.refreshes, 3u * kSteps);
+    EXPECT_EQ(on.refreshes, 3u * kSteps + on.kept);
     EXPECT_EQ(on.before_interaction, 2u * kSteps);
     EXPECT_EQ(on.deferred, 2u * kSteps);
-    EXPECT_EQ(off.refreshes, 3u * kSteps);
+    EXPECT_EQ(off.kept, on.kept);
+    EXPECT_EQ(off.refreshes, 3u * kSteps + off.kept);
     EXPECT_EQ(off.before_interaction, 2u * kSteps);
     EXPECT_EQ(off.deferred, 0u);
     // Both parts of the split did work: some owned particles lie in the interior, some not.
@@ -98,7 +101,7 @@ TEST_F(MpiOverlap, DbcDefersNothingOnTheCpu) {
   const std::string out = dir + "/np2";
   ASSERT_EQ(solve(plain, out, 2, "", kCpuRun, kSteps, false), 0) << out << ".log";
   const Refreshes r = refreshes_of(out);
-  EXPECT_EQ(r.refreshes, unsigned(kSteps));
+  EXPECT_EQ(r.refreshes, kSteps + r.kept);
   EXPECT_EQ(r.before_interaction, 0u);
   EXPECT_EQ(r.deferred, 0u);
 }

@@ -50,11 +50,13 @@ TEST_F(MpiGpuRanks, FullOnlyWhenRebalancing) {
 }
 
 // The 3D dam break with the new mDBC on 2 balanced ranks: the walls keep their normals through the
-// partitions (bound-list slots renumbered), every step in place (no rebalancing in these 200 steps,
-// 48 migrants on the CPU), within the bound of the full path and of one rank.
+// partitions (bound-list slots renumbered), every step in place (an exchange at every step, so that
+// particles migrate: no rebalancing in these 200 steps, 48 migrants on the CPU; with the halo lists
+// kept, the default, none changes ranks here), within the bound of the full path and of one rank.
 TEST_F(MpiGpuRanks, InPlace3dNewMdbc) {
-  const auto [in_place, full, crossed, paths] = in_place_and_full("gpu_exchange_3d_mdbc", tank3d(), {.mdbc = true}, 2, "", kGpuRun);
-  EXPECT_EQ(in_place.incremental + in_place.full + in_place.kept, unsigned(kSteps));
+  const auto [in_place, full, crossed, paths] =
+      in_place_and_full("gpu_exchange_3d_mdbc", tank3d(), {.mdbc = true}, 2, "--mpi-exchange-every-step", kGpuRun);
+  EXPECT_EQ(in_place.incremental + in_place.full, unsigned(kSteps));
   EXPECT_EQ(in_place.full, in_place.rebalancing);
   EXPECT_GT(in_place.migrated, 0u);
   std::printf("gpu_exchange_3d_mdbc: in place %llu incremental, %llu full, %llu migrated\n", in_place.incremental,

@@ -147,9 +147,10 @@ class DistributedBackend final : public Backend {
     inner_->collect_excluded(pending_);
     const uint64_t migrated = migrated_;
     if (in_place_ && !rebalance_due(inner_->size(), false)) {
-      // The halo lists hold while no particle can have drifted m/2 since the exchange; the coming
-      // step (its predictor moves about step / 2) is allowed twice the last one's displacement.
-      if (keep_halo_ && exchanged_ && drift_ + 2 * step <= 0.5 * margin_) {
+      // The halo lists (from the last exchange, or the upload's) hold while no particle can have
+      // drifted m/2 since; the coming step (its predictor moves about step / 2) is allowed twice
+      // the last one's displacement.
+      if (keep_halo_ && drift_ + 2 * step <= 0.5 * margin_) {
         map_ids();  // the collection may have moved particles (halo copies too)
         begin_refresh(false);  // the halo copies at their owners' x^{n+1} before the sort
         finish_refresh();
@@ -159,7 +160,6 @@ class DistributedBackend final : public Backend {
         ++stats_.incremental;
         drift_ = 0;
       }
-      exchanged_ = true;
     } else {
       ParticleArrays mine;
       {
@@ -565,7 +565,7 @@ class DistributedBackend final : public Backend {
   }
 
   // The owned particles that no halo copy can reach (HaloBackend::interact_interior). A halo copy
-  // lay outside this slab [lo, hi) at the step's exchange and has moved at most m/2 along the slab
+  // lay outside this slab [lo, hi) at the last exchange and has moved at most m/2 along the slab
   // axis since (check_drift), so within the slab less 2h + m/2 from each face no owned particle has
   // a halo copy closer than 2h, the kernel's support, along the axis (a periodic increment along
   // the slab axis, which would shift the walk's query across the seam, is refused in upload()).
@@ -576,9 +576,9 @@ class DistributedBackend final : public Backend {
     return {axis_, lo + reach, hi - reach};
   }
 
-  // The halo lists hold for the whole step: no owned particle may have moved along the slab
-  // axis (never periodic) more than half the halo's margin since the step's start (the CFL
-  // condition keeps it near 0.01 h).
+  // The halo lists hold up to the corrector's interaction (x^{n+1/2}): no owned particle may have
+  // moved along the slab axis (never periodic) more than half the halo's margin since the last
+  // exchange (drift_ up to x^n, plus the predictor's half step).
   void check_drift() {
     const double g = global_owned_displacement();
     if (drift_ + g > 0.5 * margin_)
@@ -627,9 +627,9 @@ class DistributedBackend final : public Backend {
   const bool overlap_;  // the refreshes before an interaction overlap it (solve --mpi-no-overlap: not)
   // The halo lists kept over steps (solve --mpi-exchange-every-step: not): asked, and where it applies
   // (in place, Symplectic); drift_: the bound on any owned particle's displacement along the slab
-  // axis since the last exchange (a sum of each step's largest); exchanged_: one step's exchange made.
+  // axis since the last exchange (a sum of each step's largest).
   const bool keep_halo_requested_;
-  bool keep_halo_ = false, exchanged_ = false;
+  bool keep_halo_ = false;
   double drift_ = 0;
   KnownCountsAllToAll<HaloState> refresh_;
   const std::function<void()> progress_ = [this] { refresh_.progress(); };

@@ -37,6 +37,32 @@ TEST_F(MpiExchange, FullOnlyWhenRebalancing) {
   expect_full_only_when_rebalancing("exchange_balanced_2d", tank2d(0.4), {}, 4, kCpuRun);
 }
 
+// The halo lists kept from the upload, then an exchange once the drift calls for it: the 2D dam
+// break on 2 balanced ranks for 400 steps keeps them until the collapsing column has moved its
+// particles about h/2 along the cut's axis (one exchange in place at about step 200, 20 migrants
+// when measured), and matches one rank within the reordering bound across it.
+TEST_F(MpiExchange, KeptHaloListsThenAnExchangeMatchOneRank) {
+  constexpr int kLonger = 400;
+  const std::string dir = work("kept_then_exchanged_2d");
+  const bench::TankCaseSpec s = tank2d(0.4);
+  const std::string plain = make_case(dir, s, {}, false), reversed = make_case(dir, s, {}, true);
+  ASSERT_EQ(solve(plain, dir + "/np1", 1, "", kCpuRun, kLonger, true), 0) << dir << "/np1.log";
+  ASSERT_EQ(solve(reversed, dir + "/rev", 1, "", kCpuRun, kLonger, true), 0) << dir << "/rev.log";
+  ASSERT_EQ(solve(plain, dir + "/np2", 2, "", kCpuRun, kLonger, false), 0) << dir << "/np2.log";
+  const Exchanges ex = exchanges_of(dir + "/np2");
+  EXPECT_EQ(ex.incremental + ex.full + ex.kept, unsigned(kLonger));
+  EXPECT_GE(ex.incremental + ex.full, 1u);  // the drift brought an exchange (the upload's lists need none)
+  EXPECT_GT(ex.kept, ex.incremental + ex.full);
+  EXPECT_GT(ex.migrated, 0u);
+  const ParticleFile one = last_part(dir + "/np1"), rev = last_part(dir + "/rev"), two = last_part(dir + "/np2");
+  const Difference order = compare(rev.particles, one.particles), d = compare(two.particles, one.particles);
+  EXPECT_TRUE(d.same_ids);
+  std::printf("kept_then_exchanged_2d: %llu kept, %llu incremental, %llu full, %llu migrated; max |dx| 2 ranks - 1 "
+              "rank %.3g m (%.2f of the reordering's)\n",
+              ex.kept, ex.incremental, ex.full, ex.migrated, d.dx, order.dx > 0 ? d.dx / order.dx : 0.0);
+  expect_within_order(d, order, s.dp, "2 ranks, the halo lists kept then exchanged");
+}
+
 // 2000 steps of the dam break on 2 balanced ranks (about 0.29 s: the surge reaches the far wall,
 // particles cross the moving cut both ways, the cuts move): every snapshot holds each of the
 // case's ids exactly once (nothing is excluded in this run).
